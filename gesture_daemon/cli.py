@@ -1,0 +1,71 @@
+"""The ``gesture-daemon`` command line: a thin dispatcher over ``gesture_daemon.commands``.
+
+Owns: the top-level parser, turning user errors into one line and exit code 2, and Ctrl-C into
+exit 130. Must not: hold any logic of its own.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from gesture_daemon import __version__
+from gesture_daemon.errors import UserInputError
+
+COMMAND_MODULES: tuple[str, ...] = (
+    "check_config",
+    "run",
+    "simulate",
+    "ctl",
+    "inspect",
+    "synth",
+    "train",
+    "detect",
+    "evaluate",
+    "install_service",
+)
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.print_usage(sys.stderr)
+        print(f"{self.prog}: error: {message}", file=sys.stderr)
+        raise SystemExit(2)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The full parser, with every subcommand registered."""
+    parser = _Parser(prog="gesture-daemon", description="Fly an AR.Drone 2.0 by hand gestures.")
+    parser.add_argument("--version", action="version", version=f"gesture-daemon {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(f"gesture_daemon.commands.{name}")
+        except ModuleNotFoundError as err:
+            if err.name == f"gesture_daemon.commands.{name}":
+                continue  # a subcommand not built yet
+            raise
+        module.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except UserInputError as err:
+        print(f"gesture-daemon {args.command}: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,431 @@
+"""Typed configuration: the one source of every setting, its unit, its default and its docs.
+
+Owns: the pydantic models behind ``config.yaml``, loading and validating a YAML file, and turning
+validation failures into one readable line per problem (dotted key path, bad value, what was
+expected). Must not: open sockets, start tasks, or know how a setting is used.
+
+Every field's ``description`` is user documentation: the README's config table is generated from it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from dataclasses import dataclass
+from enum import StrEnum
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from gesture_daemon.errors import UserInputError
+
+GESTURES: tuple[str, ...] = ("fist", "palm", "go", "v_shape", "little_finger")
+"""The paper's five gestures, in the order the recognizer reports them."""
+
+
+class Command(StrEnum):
+    """What the state machine may decide for the drone."""
+
+    TAKEOFF = "takeoff"
+    LAND = "land"
+    HOVER = "hover"
+    LEFT = "left"
+    RIGHT = "right"
+    FORWARD = "forward"
+    BACK = "back"
+    STANDOFF = "standoff"
+    PICTURE = "picture"
+
+
+MOTION_COMMANDS: frozenset[Command] = frozenset(
+    {Command.LEFT, Command.RIGHT, Command.FORWARD, Command.BACK, Command.STANDOFF}
+)
+DISCRETE_COMMANDS: frozenset[Command] = frozenset({Command.TAKEOFF, Command.LAND, Command.PICTURE})
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True)
+
+
+class DroneConfig(_Model):
+    """Where the drone is and how we talk to it."""
+
+    host: str = Field(
+        "192.168.1.1",
+        description="Drone IP address, or `sim` to start the built-in simulator on loopback.",
+    )
+    at_port: int = Field(5556, ge=1, le=65535, description="UDP port for AT commands.")
+    navdata_port: int = Field(5554, ge=1, le=65535, description="UDP port for navdata.")
+    video_port: int = Field(5555, ge=1, le=65535, description="TCP port for the PaVE/H.264 video stream.")
+    control_port: int = Field(5559, ge=1, le=65535, description="TCP port for the configuration dump.")
+    command_rate_hz: float = Field(
+        30.0, ge=5.0, le=100.0, description="Rate of the AT command loop, in Hz (the SDK uses about 30)."
+    )
+    navdata_demo: bool = Field(
+        True, description="Ask for demo navdata (15 Hz) rather than full navdata (200 Hz)."
+    )
+    navdata_retrigger_s: float = Field(
+        1.0, gt=0, description="Re-send the navdata trigger after this much silence, in seconds."
+    )
+    config_ack_timeout_s: float = Field(
+        0.5, gt=0, description="Wait this long for a CONFIG acknowledgement before retrying, in seconds."
+    )
+    config_retries: int = Field(5, ge=0, le=50, description="Retries of one CONFIG before giving up.")
+    video_reconnect_initial_s: float = Field(
+        0.5, gt=0, description="First video reconnect delay, in seconds (doubles up to the maximum)."
+    )
+    video_reconnect_max_s: float = Field(8.0, gt=0, description="Cap of the video reconnect delay, in seconds.")
+    video_codec: Literal["h264_360p", "h264_720p"] = Field(
+        "h264_360p", description="Live video codec to request (`video:video_codec`)."
+    )
+    session_id: str = Field(
+        "4a1d0c3e", pattern=r"^[0-9a-f]{8}$", description="Multiconfig session id, 8 hex digits."
+    )
+    profile_id: str = Field(
+        "6a7e5f21", pattern=r"^[0-9a-f]{8}$", description="Multiconfig profile id, 8 hex digits."
+    )
+    application_id: str = Field(
+        "9c0b1d7a", pattern=r"^[0-9a-f]{8}$", description="Multiconfig application id, 8 hex digits."
+    )
+    euler_angle_max_rad: float = Field(
+        0.2094, gt=0, le=0.52, description="Maximum tilt sent as `control:euler_angle_max`, in radians."
+    )
+    control_vz_max_mm_s: float = Field(
+        700.0, ge=200, le=2000, description="Maximum climb rate (`control:control_vz_max`), in mm/s."
+    )
+    control_yaw_rad_s: float = Field(
+        1.745, ge=0.7, le=6.11, description="Maximum yaw rate (`control:control_yaw`), in rad/s."
+    )
+    altitude_max_mm: int = Field(
+        3000, ge=500, le=100000, description="Drone-side altitude limit (`control:altitude_max`), in mm."
+    )
+    outdoor: bool = Field(False, description="Fly with the outdoor limits (`control:outdoor`).")
+
+
+class VideoConfig(_Model):
+    """The frame pipeline between the decoder and the classifiers."""
+
+    frame_queue_size: int = Field(
+        2, ge=1, le=30, description="Frames waiting for a classifier; the newest wins, older ones are dropped."
+    )
+    max_frame_age_s: float = Field(
+        0.3, gt=0, le=5, description="A frame older than this since arrival is never acted on, in seconds."
+    )
+    skip_to_newest_idr: bool = Field(
+        True, description="When the decoder falls behind, drop buffered frames up to the newest I-frame."
+    )
+
+
+class CameraConfig(_Model):
+    """The pinhole model of the drone's front camera, for the distance estimate."""
+
+    width_px: int = Field(640, ge=16, description="Frame width, in pixels.")
+    height_px: int = Field(360, ge=16, description="Frame height, in pixels.")
+    diagonal_fov_deg: float = Field(
+        92.0, gt=10, lt=170, description="Diagonal field of view of the front camera, in degrees."
+    )
+    hand_height_m: float = Field(
+        0.19, gt=0.05, lt=0.5, description="Height of the operator's hand (wrist to fingertip), in metres."
+    )
+
+    @property
+    def focal_px(self) -> float:
+        """Focal length in pixels from the diagonal field of view and the frame size."""
+        diag = math.hypot(self.width_px, self.height_px)
+        return (diag / 2.0) / math.tan(math.radians(self.diagonal_fov_deg) / 2.0)
+
+
+class VisionConfig(_Model):
+    """The five-gesture recognizer."""
+
+    cascades_dir: Path = Field(Path("cascades"), description="Folder holding the cascade XML files.")
+    cascades: dict[str, str] = Field(
+        default_factory=lambda: {g: f"{g}.xml" for g in GESTURES},
+        description="Cascade file per gesture, relative to `cascades_dir`.",
+    )
+    scale_factor: float = Field(1.1, gt=1.0, le=2.0, description="Pyramid step between scanned scales.")
+    min_neighbors: int = Field(3, ge=0, le=50, description="Raw detections a box needs to count.")
+    min_size_px: int = Field(24, ge=8, description="Smallest hand box searched, in pixels.")
+    max_size_px: int = Field(0, ge=0, description="Largest hand box searched, in pixels (0 = frame size).")
+    score_thresholds: dict[str, float] = Field(
+        default_factory=lambda: dict.fromkeys(GESTURES, 0.0),
+        description="Minimum recognizer score per gesture.",
+    )
+    workers: int = Field(2, ge=1, le=16, description="Classifier workers.")
+    worker_kind: Literal["thread", "process"] = Field(
+        "thread", description="Classifier workers as threads (OpenCV releases the GIL) or processes."
+    )
+    camera: CameraConfig = Field(default_factory=CameraConfig, description="Front camera model.")
+
+    @field_validator("cascades", "score_thresholds")
+    @classmethod
+    def _known_gestures(cls, value: dict[str, Any]) -> dict[str, Any]:
+        unknown = sorted(set(value) - set(GESTURES))
+        if unknown:
+            raise ValueError(f"unknown gesture {unknown[0]!r}; expected one of {', '.join(GESTURES)}")
+        return value
+
+
+class Binding(_Model):
+    """One gesture's meaning in one flight state."""
+
+    command: Command = Field(description="What the gesture asks for.")
+    hold_s: float = Field(
+        0.0, ge=0.0, le=10.0, description="How long the gesture must be held first, in seconds."
+    )
+
+
+FlightPhase = Literal["landed", "flying"]
+
+
+def _default_mapping() -> dict[str, dict[str, list[Binding]]]:
+    return {
+        "landed": {"palm": [Binding(command=Command.TAKEOFF, hold_s=1.0)]},
+        "flying": {
+            "palm": [Binding(command=Command.HOVER), Binding(command=Command.PICTURE, hold_s=2.0)],
+            "fist": [Binding(command=Command.LAND, hold_s=1.0)],
+            "go": [Binding(command=Command.LEFT)],
+            "little_finger": [Binding(command=Command.RIGHT)],
+            "v_shape": [Binding(command=Command.STANDOFF)],
+        },
+    }
+
+
+class ControlConfig(_Model):
+    """Debouncing and the gesture-to-command mapping."""
+
+    debounce_k: int = Field(4, ge=1, description="A gesture counts when seen in K ...")
+    debounce_n: int = Field(6, ge=1, description="... of the last N classified frames.")
+    min_score: float = Field(0.0, description="Minimum recognizer score for a frame to count.")
+    min_distance_m: float = Field(0.2, ge=0, description="Closest plausible operator distance, in metres.")
+    max_distance_m: float = Field(4.0, gt=0, description="Farthest plausible operator distance, in metres.")
+    cooldown_s: float = Field(
+        2.0, ge=0, description="After a discrete command (take off, land, picture), ignore it this long, in s."
+    )
+    release_hover_s: float = Field(
+        0.2, gt=0, le=1.0, description="Hover this soon after a motion gesture is released or lost, in s."
+    )
+    motion_speed: float = Field(
+        0.15, gt=0, le=1.0, description="PCMD magnitude for left/right/forward/back, fraction of the limits."
+    )
+    standoff_distance_m: float = Field(
+        1.2, gt=0, description="Distance the `standoff` command holds from the operator, in metres."
+    )
+    standoff_tolerance_m: float = Field(
+        0.15, gt=0, description="Dead band around the stand-off distance, in metres."
+    )
+    mapping: dict[FlightPhase, dict[str, list[Binding]]] = Field(
+        default_factory=_default_mapping,
+        description="Gesture meanings per flight phase (`landed`, `flying`); longer holds override shorter.",
+    )
+
+    @field_validator("mapping")
+    @classmethod
+    def _mapping_gestures(
+        cls, value: dict[FlightPhase, dict[str, list[Binding]]]
+    ) -> dict[FlightPhase, dict[str, list[Binding]]]:
+        for phase, table in value.items():
+            for gesture, bindings in table.items():
+                if gesture not in GESTURES:
+                    raise ValueError(f"{phase}: unknown gesture {gesture!r}; expected one of {', '.join(GESTURES)}")
+                holds = [b.hold_s for b in bindings]
+                if len(set(holds)) != len(holds):
+                    raise ValueError(f"{phase}.{gesture}: two bindings with the same hold_s")
+                for b in bindings:
+                    if phase == "landed" and b.command not in (Command.TAKEOFF,):
+                        raise ValueError(f"landed.{gesture}: only `takeoff` makes sense on the ground")
+                    if phase == "flying" and b.command is Command.TAKEOFF:
+                        raise ValueError(f"flying.{gesture}: `takeoff` makes no sense in the air")
+        return value
+
+    @model_validator(mode="after")
+    def _k_of_n(self) -> ControlConfig:
+        if self.debounce_k > self.debounce_n:
+            raise ValueError(f"debounce_k ({self.debounce_k}) must not exceed debounce_n ({self.debounce_n})")
+        if self.min_distance_m >= self.max_distance_m:
+            raise ValueError("min_distance_m must be below max_distance_m")
+        return self
+
+
+class WatchdogConfig(_Model):
+    """Failsafe thresholds. The most severe active rule wins; land latches."""
+
+    navdata_hover_s: float = Field(0.5, gt=0, description="Navdata silent this long: hover, in seconds.")
+    navdata_land_s: float = Field(5.0, gt=0, description="Navdata silent this long: land, in seconds.")
+    video_hover_s: float = Field(1.0, gt=0, description="No decodable video this long: hover, in seconds.")
+    video_land_s: float = Field(10.0, gt=0, description="No decodable video this long: land, in seconds.")
+    min_safe_distance_m: float = Field(
+        0.6, gt=0, description="Operator closer than this: back off to the stand-off distance, in metres."
+    )
+    battery_warn_pct: float = Field(25.0, ge=0, le=100, description="Battery warning level, in percent.")
+    battery_land_pct: float = Field(15.0, ge=0, le=100, description="Battery landing level (latched), in percent.")
+    ceiling_m: float = Field(2.5, gt=0, description="Above this altitude: descend, in metres.")
+    pipeline_stall_s: float = Field(
+        1.0, gt=0, description="No classifier result this long while flying: hover, in seconds."
+    )
+    operator_lost_s: float = Field(
+        0.2, gt=0, description="No gesture seen this long: stop motion (hover), in seconds."
+    )
+
+    @model_validator(mode="after")
+    def _ordered(self) -> WatchdogConfig:
+        if self.navdata_land_s <= self.navdata_hover_s:
+            raise ValueError("navdata_land_s must exceed navdata_hover_s")
+        if self.video_land_s <= self.video_hover_s:
+            raise ValueError("video_land_s must exceed video_hover_s")
+        if self.battery_land_pct > self.battery_warn_pct:
+            raise ValueError("battery_land_pct must not exceed battery_warn_pct")
+        return self
+
+
+class ShutdownConfig(_Model):
+    """What SIGTERM / SIGINT do."""
+
+    land_timeout_s: float = Field(
+        15.0, gt=0, le=120, description="Keep sending land this long waiting for `landed`, in seconds."
+    )
+
+
+class PicturesConfig(_Model):
+    """Where pictures go."""
+
+    dir: Path = Field(Path("pictures"), description="Folder for pictures (JPEG plus a JSON sidecar).")
+    countdown_s: float = Field(2.0, ge=0, le=10, description="LED countdown before a picture, in seconds.")
+    jpeg_quality: int = Field(90, ge=10, le=100, description="JPEG quality of saved pictures.")
+
+
+class LedConfig(_Model):
+    """How the drone's LEDs talk to the operator."""
+
+    enabled: bool = Field(True, description="Use the LEDs to confirm commands and signal failsafes.")
+    accept_anim: int = Field(8, ge=0, le=20, description="LED animation confirming a command (8 = green).")
+    failsafe_anim: int = Field(2, ge=0, le=20, description="LED animation for a failsafe (2 = blink red).")
+    countdown_anim: int = Field(3, ge=0, le=20, description="LED animation of the picture countdown (3 = orange).")
+    freq_hz: float = Field(4.0, gt=0, le=20, description="LED animation frequency, in Hz.")
+    duration_s: int = Field(1, ge=1, le=10, description="LED animation duration, in seconds.")
+
+
+class LoggingConfig(_Model):
+    """Structured logs."""
+
+    level: Literal["debug", "info", "warning", "error"] = Field("info", description="Lowest level logged.")
+    format: Literal["auto", "json", "console"] = Field(
+        "auto", description="`auto`: console on a terminal, JSON lines otherwise (journald)."
+    )
+
+
+class SimulatorConfig(_Model):
+    """The built-in simulator used by `drone.host: sim` and `gesture-daemon simulate`."""
+
+    bind: str = Field("127.0.0.1", description="Address the simulator binds to.")
+    video_header_size: Literal[64, 68] = Field(64, description="PaVE header size the simulator sends.")
+    seed: int = Field(7, description="Seed of the simulated scene.")
+
+
+class Settings(_Model):
+    """The whole configuration file."""
+
+    drone: DroneConfig = Field(default_factory=DroneConfig, description="The drone link.")
+    video: VideoConfig = Field(default_factory=VideoConfig, description="The frame pipeline.")
+    vision: VisionConfig = Field(default_factory=VisionConfig, description="The recognizer.")
+    control: ControlConfig = Field(default_factory=ControlConfig, description="Gestures to commands.")
+    watchdog: WatchdogConfig = Field(default_factory=WatchdogConfig, description="Failsafes.")
+    shutdown: ShutdownConfig = Field(default_factory=ShutdownConfig, description="Signals.")
+    pictures: PicturesConfig = Field(default_factory=PicturesConfig, description="Pictures.")
+    leds: LedConfig = Field(default_factory=LedConfig, description="LED feedback.")
+    logging: LoggingConfig = Field(default_factory=LoggingConfig, description="Logs.")
+    simulator: SimulatorConfig = Field(default_factory=SimulatorConfig, description="Simulator.")
+
+
+@dataclass(frozen=True)
+class ConfigProblem:
+    """One thing wrong with a config file."""
+
+    path: str
+    value: str
+    expected: str
+
+    def __str__(self) -> str:
+        return f"{self.path}: got {self.value}; expected {self.expected}"
+
+
+class ConfigError(UserInputError):
+    """A config file that cannot be used; ``problems`` has one entry per bad key."""
+
+    def __init__(self, source: str, problems: list[ConfigProblem]) -> None:
+        self.source = source
+        self.problems = problems
+        super().__init__(f"{source}: " + "; ".join(str(p) for p in problems))
+
+
+def _short(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _problems(err: ValidationError) -> list[ConfigProblem]:
+    out = []
+    for e in err.errors(include_url=False):
+        path = ".".join(str(p) for p in e["loc"]) or "(top level)"
+        msg = e["msg"]
+        if e["type"] == "extra_forbidden":
+            msg = "no such key (check its spelling and section)"
+        elif msg.startswith("Value error, "):
+            msg = msg[len("Value error, ") :]
+        value = "(missing)" if e["type"] == "missing" else _short(e.get("input"))
+        out.append(ConfigProblem(path=path, value=value, expected=msg))
+    return out
+
+
+def parse_settings(data: Any, source: str = "<config>") -> Settings:
+    """Validate already-parsed YAML data into ``Settings`` or raise ``ConfigError``."""
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise ConfigError(source, [ConfigProblem("(top level)", _short(data), "a mapping of sections")])
+    try:
+        return Settings.model_validate(data)
+    except ValidationError as err:
+        raise ConfigError(source, _problems(err)) from None
+
+
+def load_settings(path: Path | str) -> Settings:
+    """Read and validate a YAML config file; every failure is a ``ConfigError`` naming the key."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(str(p), [ConfigProblem("(file)", str(p), "an existing YAML file")]) from None
+    except OSError as err:
+        raise ConfigError(str(p), [ConfigProblem("(file)", str(p), f"a readable file ({err.strerror})")]) from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark is not None else "somewhere"
+        raise ConfigError(str(p), [ConfigProblem("(syntax)", where, "valid YAML")]) from None
+    return parse_settings(data, str(p))
+
+
+def settings_to_yaml(settings: Settings) -> str:
+    """The effective configuration as YAML text."""
+    return yaml.safe_dump(settings.model_dump(mode="json"), sort_keys=False)
+
+
+def iter_fields(model: type[BaseModel] = Settings, prefix: str = "") -> Iterator[tuple[str, str, str, str]]:
+    """Yield (dotted key, type, default, description) for every leaf setting, for the README table."""
+    for name, field in model.model_fields.items():
+        key = f"{prefix}{name}"
+        ann = field.annotation
+        if isinstance(ann, type) and issubclass(ann, BaseModel):
+            yield from iter_fields(ann, key + ".")
+            continue
+        default = field.get_default(call_default_factory=True)
+        if isinstance(default, BaseModel):
+            default = default.model_dump(mode="json")
+        type_name = getattr(ann, "__name__", None) or str(ann).replace("typing.", "")
+        yield key, type_name, _short(default if not isinstance(default, Path) else str(default)), (
+            field.description or ""
+        )
