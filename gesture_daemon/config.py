@@ -76,7 +76,9 @@ class DroneConfig(_Model):
     video_reconnect_initial_s: float = Field(
         0.5, gt=0, description="First video reconnect delay, in seconds (doubles up to the maximum)."
     )
-    video_reconnect_max_s: float = Field(8.0, gt=0, description="Cap of the video reconnect delay, in seconds.")
+    video_reconnect_max_s: float = Field(
+        8.0, gt=0, description="Cap of the video reconnect delay, in seconds."
+    )
     video_codec: Literal["h264_360p", "h264_720p"] = Field(
         "h264_360p", description="Live video codec to request (`video:video_codec`)."
     )
@@ -108,7 +110,10 @@ class VideoConfig(_Model):
     """The frame pipeline between the decoder and the classifiers."""
 
     frame_queue_size: int = Field(
-        2, ge=1, le=30, description="Frames waiting for a classifier; the newest wins, older ones are dropped."
+        2,
+        ge=1,
+        le=30,
+        description="Frames waiting for a classifier; the newest wins, older ones are dropped.",
     )
     max_frame_age_s: float = Field(
         0.3, gt=0, le=5, description="A frame older than this since arrival is never acted on, in seconds."
@@ -153,13 +158,30 @@ class VisionConfig(_Model):
         default_factory=lambda: dict.fromkeys(GESTURES, 0.0),
         description="Minimum recognizer score per gesture.",
     )
+    hand_per_box: dict[str, float] = Field(
+        default_factory=lambda: dict.fromkeys(GESTURES, 1.0),
+        description="True hand height over detected box height, per gesture (fitted on synthetic frames).",
+    )
+    tracking: bool = Field(True, description="Search around the last detection first, then the whole frame.")
+    track_margin: float = Field(
+        0.75, ge=0.1, le=4.0, description="Tracking window margin on each side, in box sizes."
+    )
+    near_box_px: int = Field(
+        64, ge=0, description="Boxes at least this big are searched on a half-size frame (0 = off), in px."
+    )
+    near_scale_factor: float = Field(
+        1.15, gt=1.0, le=2.0, description="Pyramid step for boxes of at least `near_box_px`."
+    )
+    opencv_threads: int = Field(
+        0, ge=0, le=64, description="cv2.setNumThreads for the process (0 = leave OpenCV's default)."
+    )
     workers: int = Field(2, ge=1, le=16, description="Classifier workers.")
     worker_kind: Literal["thread", "process"] = Field(
         "thread", description="Classifier workers as threads (OpenCV releases the GIL) or processes."
     )
     camera: CameraConfig = Field(default_factory=CameraConfig, description="Front camera model.")
 
-    @field_validator("cascades", "score_thresholds")
+    @field_validator("cascades", "score_thresholds", "hand_per_box")
     @classmethod
     def _known_gestures(cls, value: dict[str, Any]) -> dict[str, Any]:
         unknown = sorted(set(value) - set(GESTURES))
@@ -180,7 +202,7 @@ class Binding(_Model):
 FlightPhase = Literal["landed", "flying"]
 
 
-def _default_mapping() -> dict[str, dict[str, list[Binding]]]:
+def _default_mapping() -> dict[FlightPhase, dict[str, list[Binding]]]:
     return {
         "landed": {"palm": [Binding(command=Command.TAKEOFF, hold_s=1.0)]},
         "flying": {
@@ -202,7 +224,9 @@ class ControlConfig(_Model):
     min_distance_m: float = Field(0.2, ge=0, description="Closest plausible operator distance, in metres.")
     max_distance_m: float = Field(4.0, gt=0, description="Farthest plausible operator distance, in metres.")
     cooldown_s: float = Field(
-        2.0, ge=0, description="After a discrete command (take off, land, picture), ignore it this long, in s."
+        2.0,
+        ge=0,
+        description="After a discrete command (take off, land, picture), ignore it this long, in s.",
     )
     release_hover_s: float = Field(
         0.2, gt=0, le=1.0, description="Hover this soon after a motion gesture is released or lost, in s."
@@ -229,7 +253,9 @@ class ControlConfig(_Model):
         for phase, table in value.items():
             for gesture, bindings in table.items():
                 if gesture not in GESTURES:
-                    raise ValueError(f"{phase}: unknown gesture {gesture!r}; expected one of {', '.join(GESTURES)}")
+                    raise ValueError(
+                        f"{phase}: unknown gesture {gesture!r}; expected one of {', '.join(GESTURES)}"
+                    )
                 holds = [b.hold_s for b in bindings]
                 if len(set(holds)) != len(holds):
                     raise ValueError(f"{phase}.{gesture}: two bindings with the same hold_s")
@@ -260,7 +286,9 @@ class WatchdogConfig(_Model):
         0.6, gt=0, description="Operator closer than this: back off to the stand-off distance, in metres."
     )
     battery_warn_pct: float = Field(25.0, ge=0, le=100, description="Battery warning level, in percent.")
-    battery_land_pct: float = Field(15.0, ge=0, le=100, description="Battery landing level (latched), in percent.")
+    battery_land_pct: float = Field(
+        15.0, ge=0, le=100, description="Battery landing level (latched), in percent."
+    )
     ceiling_m: float = Field(2.5, gt=0, description="Above this altitude: descend, in metres.")
     pipeline_stall_s: float = Field(
         1.0, gt=0, description="No classifier result this long while flying: hover, in seconds."
@@ -302,7 +330,9 @@ class LedConfig(_Model):
     enabled: bool = Field(True, description="Use the LEDs to confirm commands and signal failsafes.")
     accept_anim: int = Field(8, ge=0, le=20, description="LED animation confirming a command (8 = green).")
     failsafe_anim: int = Field(2, ge=0, le=20, description="LED animation for a failsafe (2 = blink red).")
-    countdown_anim: int = Field(3, ge=0, le=20, description="LED animation of the picture countdown (3 = orange).")
+    countdown_anim: int = Field(
+        3, ge=0, le=20, description="LED animation of the picture countdown (3 = orange)."
+    )
     freq_hz: float = Field(4.0, gt=0, le=20, description="LED animation frequency, in Hz.")
     duration_s: int = Field(1, ge=1, le=10, description="LED animation duration, in seconds.")
 
@@ -399,7 +429,9 @@ def load_settings(path: Path | str) -> Settings:
     except FileNotFoundError:
         raise ConfigError(str(p), [ConfigProblem("(file)", str(p), "an existing YAML file")]) from None
     except OSError as err:
-        raise ConfigError(str(p), [ConfigProblem("(file)", str(p), f"a readable file ({err.strerror})")]) from None
+        raise ConfigError(
+            str(p), [ConfigProblem("(file)", str(p), f"a readable file ({err.strerror})")]
+        ) from None
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as err:
@@ -426,6 +458,9 @@ def iter_fields(model: type[BaseModel] = Settings, prefix: str = "") -> Iterator
         if isinstance(default, BaseModel):
             default = default.model_dump(mode="json")
         type_name = getattr(ann, "__name__", None) or str(ann).replace("typing.", "")
-        yield key, type_name, _short(default if not isinstance(default, Path) else str(default)), (
-            field.description or ""
+        yield (
+            key,
+            type_name,
+            _short(default if not isinstance(default, Path) else str(default)),
+            (field.description or ""),
         )

@@ -14,7 +14,7 @@ from __future__ import annotations
 import logging
 import os
 import sys
-from typing import IO, Any
+from typing import IO, Any, TextIO, cast
 
 import structlog
 
@@ -75,11 +75,11 @@ def configure_logging(level: str = "info", fmt: str = "auto", stream: IO[str] | 
     structlog.configure(
         processors=[*shared, renderer],
         wrapper_class=structlog.make_filtering_bound_logger(_LEVELS.get(level, logging.INFO)),
-        logger_factory=structlog.PrintLoggerFactory(file=stream),
+        logger_factory=structlog.PrintLoggerFactory(file=cast(TextIO, stream)),
         cache_logger_on_first_use=False,
     )
 
 
 def get_logger(component: str, **context: Any) -> structlog.typing.FilteringBoundLogger:
     """A logger bound to a component name (``component`` key in every event)."""
-    return structlog.get_logger().bind(component=component, **context)  # type: ignore[no-any-return]
+    return cast(structlog.typing.FilteringBoundLogger, structlog.get_logger().bind(component=component, **context))

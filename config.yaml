@@ -1,0 +1,212 @@
+# gesture-daemon configuration. Every key is optional; shown here with its default.
+# Check a file with: gesture-daemon check-config FILE
+
+# The drone link.
+drone:
+  # Drone IP address, or `sim` to start the built-in simulator on loopback. Default: 192.168.1.1.
+  host: 192.168.1.1
+  # UDP port for AT commands. Default: 5556.
+  at_port: 5556
+  # UDP port for navdata. Default: 5554.
+  navdata_port: 5554
+  # TCP port for the PaVE/H.264 video stream. Default: 5555.
+  video_port: 5555
+  # TCP port for the configuration dump. Default: 5559.
+  control_port: 5559
+  # Rate of the AT command loop, in Hz (the SDK uses about 30). Default: 30.0.
+  command_rate_hz: 30.0
+  # Ask for demo navdata (15 Hz) rather than full navdata (200 Hz). Default: true.
+  navdata_demo: true
+  # Re-send the navdata trigger after this much silence, in seconds. Default: 1.0.
+  navdata_retrigger_s: 1.0
+  # Wait this long for a CONFIG acknowledgement before retrying, in seconds. Default: 0.5.
+  config_ack_timeout_s: 0.5
+  # Retries of one CONFIG before giving up. Default: 5.
+  config_retries: 5
+  # First video reconnect delay, in seconds (doubles up to the maximum). Default: 0.5.
+  video_reconnect_initial_s: 0.5
+  # Cap of the video reconnect delay, in seconds. Default: 8.0.
+  video_reconnect_max_s: 8.0
+  # Live video codec to request (`video:video_codec`). Default: h264_360p.
+  video_codec: h264_360p
+  # Multiconfig session id, 8 hex digits. Default: 4a1d0c3e.
+  session_id: 4a1d0c3e
+  # Multiconfig profile id, 8 hex digits. Default: 6a7e5f21.
+  profile_id: 6a7e5f21
+  # Multiconfig application id, 8 hex digits. Default: 9c0b1d7a.
+  application_id: 9c0b1d7a
+  # Maximum tilt sent as `control:euler_angle_max`, in radians. Default: 0.2094.
+  euler_angle_max_rad: 0.2094
+  # Maximum climb rate (`control:control_vz_max`), in mm/s. Default: 700.0.
+  control_vz_max_mm_s: 700.0
+  # Maximum yaw rate (`control:control_yaw`), in rad/s. Default: 1.745.
+  control_yaw_rad_s: 1.745
+  # Drone-side altitude limit (`control:altitude_max`), in mm. Default: 3000.
+  altitude_max_mm: 3000
+  # Fly with the outdoor limits (`control:outdoor`). Default: false.
+  outdoor: false
+
+# The frame pipeline.
+video:
+  # Frames waiting for a classifier; the newest wins, older ones are dropped. Default: 2.
+  frame_queue_size: 2
+  # A frame older than this since arrival is never acted on, in seconds. Default: 0.3.
+  max_frame_age_s: 0.3
+  # When the decoder falls behind, drop buffered frames up to the newest I-frame. Default: true.
+  skip_to_newest_idr: true
+
+# The recognizer.
+vision:
+  # Folder holding the cascade XML files. Default: cascades.
+  cascades_dir: cascades
+  # Cascade file per gesture, relative to `cascades_dir`. Default: see below.
+  cascades:
+    fist: fist.xml
+    go: go.xml
+    little_finger: little_finger.xml
+    palm: palm.xml
+    v_shape: v_shape.xml
+  # Pyramid step between scanned scales. Default: 1.1.
+  scale_factor: 1.1
+  # Raw detections a box needs to count. Default: 3.
+  min_neighbors: 3
+  # Smallest hand box searched, in pixels. Default: 24.
+  min_size_px: 24
+  # Largest hand box searched, in pixels (0 = frame size). Default: 0.
+  max_size_px: 0
+  # Minimum recognizer score per gesture. Default: see below.
+  score_thresholds:
+    fist: 0.0
+    go: 0.0
+    little_finger: 0.0
+    palm: 0.0
+    v_shape: 0.0
+  # Classifier workers. Default: 2.
+  workers: 2
+  # Classifier workers as threads (OpenCV releases the GIL) or processes. Default: thread.
+  worker_kind: thread
+  # Front camera model.
+  camera:
+    # Frame width, in pixels. Default: 640.
+    width_px: 640
+    # Frame height, in pixels. Default: 360.
+    height_px: 360
+    # Diagonal field of view of the front camera, in degrees. Default: 92.0.
+    diagonal_fov_deg: 92.0
+    # Height of the operator's hand (wrist to fingertip), in metres. Default: 0.19.
+    hand_height_m: 0.19
+
+# Gestures to commands.
+control:
+  # A gesture counts when seen in K ... Default: 4.
+  debounce_k: 4
+  # ... of the last N classified frames. Default: 6.
+  debounce_n: 6
+  # Minimum recognizer score for a frame to count. Default: 0.0.
+  min_score: 0.0
+  # Closest plausible operator distance, in metres. Default: 0.2.
+  min_distance_m: 0.2
+  # Farthest plausible operator distance, in metres. Default: 4.0.
+  max_distance_m: 4.0
+  # After a discrete command (take off, land, picture), ignore it this long, in s. Default: 2.0.
+  cooldown_s: 2.0
+  # Hover this soon after a motion gesture is released or lost, in s. Default: 0.2.
+  release_hover_s: 0.2
+  # PCMD magnitude for left/right/forward/back, fraction of the limits. Default: 0.15.
+  motion_speed: 0.15
+  # Distance the `standoff` command holds from the operator, in metres. Default: 1.2.
+  standoff_distance_m: 1.2
+  # Dead band around the stand-off distance, in metres. Default: 0.15.
+  standoff_tolerance_m: 0.15
+  # Gesture meanings per flight phase (`landed`, `flying`); longer holds override shorter. Default: see below.
+  mapping:
+    flying:
+      fist:
+      - command: land
+        hold_s: 1.0
+      go:
+      - command: left
+        hold_s: 0.0
+      little_finger:
+      - command: right
+        hold_s: 0.0
+      palm:
+      - command: hover
+        hold_s: 0.0
+      - command: picture
+        hold_s: 2.0
+      v_shape:
+      - command: standoff
+        hold_s: 0.0
+    landed:
+      palm:
+      - command: takeoff
+        hold_s: 1.0
+
+# Failsafes.
+watchdog:
+  # Navdata silent this long: hover, in seconds. Default: 0.5.
+  navdata_hover_s: 0.5
+  # Navdata silent this long: land, in seconds. Default: 5.0.
+  navdata_land_s: 5.0
+  # No decodable video this long: hover, in seconds. Default: 1.0.
+  video_hover_s: 1.0
+  # No decodable video this long: land, in seconds. Default: 10.0.
+  video_land_s: 10.0
+  # Operator closer than this: back off to the stand-off distance, in metres. Default: 0.6.
+  min_safe_distance_m: 0.6
+  # Battery warning level, in percent. Default: 25.0.
+  battery_warn_pct: 25.0
+  # Battery landing level (latched), in percent. Default: 15.0.
+  battery_land_pct: 15.0
+  # Above this altitude: descend, in metres. Default: 2.5.
+  ceiling_m: 2.5
+  # No classifier result this long while flying: hover, in seconds. Default: 1.0.
+  pipeline_stall_s: 1.0
+  # No gesture seen this long: stop motion (hover), in seconds. Default: 0.2.
+  operator_lost_s: 0.2
+
+# Signals.
+shutdown:
+  # Keep sending land this long waiting for `landed`, in seconds. Default: 15.0.
+  land_timeout_s: 15.0
+
+# Pictures.
+pictures:
+  # Folder for pictures (JPEG plus a JSON sidecar). Default: pictures.
+  dir: pictures
+  # LED countdown before a picture, in seconds. Default: 2.0.
+  countdown_s: 2.0
+  # JPEG quality of saved pictures. Default: 90.
+  jpeg_quality: 90
+
+# LED feedback.
+leds:
+  # Use the LEDs to confirm commands and signal failsafes. Default: true.
+  enabled: true
+  # LED animation confirming a command (8 = green). Default: 8.
+  accept_anim: 8
+  # LED animation for a failsafe (2 = blink red). Default: 2.
+  failsafe_anim: 2
+  # LED animation of the picture countdown (3 = orange). Default: 3.
+  countdown_anim: 3
+  # LED animation frequency, in Hz. Default: 4.0.
+  freq_hz: 4.0
+  # LED animation duration, in seconds. Default: 1.
+  duration_s: 1
+
+# Logs.
+logging:
+  # Lowest level logged. Default: info.
+  level: info
+  # `auto`: console on a terminal, JSON lines otherwise (journald). Default: auto.
+  format: auto
+
+# Simulator.
+simulator:
+  # Address the simulator binds to. Default: 127.0.0.1.
+  bind: 127.0.0.1
+  # PaVE header size the simulator sends. Default: 64.
+  video_header_size: 64
+  # Seed of the simulated scene. Default: 7.
+  seed: 7

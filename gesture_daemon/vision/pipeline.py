@@ -1,0 +1,250 @@
+"""The frame pipeline between the decoder and the control layer.
+
+Owns: the bounded frame queue (the newest frame wins; older ones are dropped and counted), the
+classifier worker pool (threads or processes, one recognizer per worker), the age gate (a frame
+older than the configured age is never classified or acted on), and putting results back in frame
+order. Must not: know about the drone, the flight state or sockets.
+
+Theory of operation: the decoder calls ``FrameQueue.put`` for every picture; each of N worker tasks
+takes the newest frame, drops it if it is already too old, and runs the recognizer in an executor so
+that the event loop (and the 30 Hz command loop on it) never waits for OpenCV. Results go through a
+``ReorderBuffer``: one is released only when no older frame is still being classified, and a result
+older than one already released is discarded, so the control layer sees frame numbers only rise.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import collections
+import concurrent.futures
+import threading
+import time
+from collections.abc import Awaitable, Callable
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+from gesture_daemon.logs import get_logger
+
+
+class FrameLike(Protocol):
+    """What the pipeline needs of a decoded frame."""
+
+    image: np.ndarray
+    frame_number: int
+    arrival_s: float
+
+
+class RecognizerLike(Protocol):
+    """What the pipeline needs of a recognizer."""
+
+    def recognize(self, frame: np.ndarray) -> Any: ...
+
+
+@dataclass(frozen=True)
+class Classified:
+    """One frame's recognizer output with its timing."""
+
+    frame_number: int
+    arrival_s: float
+    started_s: float
+    finished_s: float
+    detection: Any
+
+    @property
+    def latency_s(self) -> float:
+        """Frame arrival to classifier result."""
+        return self.finished_s - self.arrival_s
+
+
+class FrameQueue:
+    """A bounded queue where the newest frame wins; every frame pushed out is counted."""
+
+    def __init__(self, maxsize: int) -> None:
+        if maxsize < 1:
+            raise ValueError("maxsize must be at least 1")
+        self._frames: collections.deque[FrameLike] = collections.deque(maxlen=maxsize)
+        self._event = asyncio.Event()
+        self.dropped = 0
+        self.put_count = 0
+
+    def put(self, frame: FrameLike) -> None:
+        """Add a frame; if the queue is full the oldest waiting one is dropped."""
+        if len(self._frames) == self._frames.maxlen:
+            self.dropped += 1
+        self._frames.append(frame)
+        self.put_count += 1
+        self._event.set()
+
+    def __len__(self) -> int:
+        return len(self._frames)
+
+    async def get(self) -> FrameLike:
+        """The newest waiting frame; older waiting frames are dropped (and counted)."""
+        while not self._frames:
+            self._event.clear()
+            await self._event.wait()
+        frame = self._frames.pop()
+        self.dropped += len(self._frames)
+        self._frames.clear()
+        return frame
+
+
+class ReorderBuffer:
+    """Releases classifier results in frame order; late results of older frames are discarded."""
+
+    def __init__(self) -> None:
+        self._in_flight: set[int] = set()
+        self._ready: dict[int, Classified] = {}
+        self.last_released = -1
+        self.discarded = 0
+
+    def started(self, frame_number: int) -> None:
+        """A worker began classifying this frame."""
+        self._in_flight.add(frame_number)
+
+    def finished(self, result: Classified) -> list[Classified]:
+        """A worker finished; returns the results that may now be released, in order."""
+        self._in_flight.discard(result.frame_number)
+        if result.frame_number <= self.last_released:
+            self.discarded += 1
+        else:
+            self._ready[result.frame_number] = result
+        return self._release()
+
+    def abandoned(self, frame_number: int) -> list[Classified]:
+        """A worker gave up on a frame (error); later results may now be released."""
+        self._in_flight.discard(frame_number)
+        return self._release()
+
+    def _release(self) -> list[Classified]:
+        out: list[Classified] = []
+        oldest_busy = min(self._in_flight) if self._in_flight else None
+        for number in sorted(self._ready):
+            if oldest_busy is not None and number > oldest_busy:
+                break
+            out.append(self._ready.pop(number))
+            self.last_released = number
+        return out
+
+
+_thread_local = threading.local()
+_process_recognizer: Any = None
+
+
+def _run_in_thread(factory: Callable[[], RecognizerLike], image: np.ndarray) -> tuple[float, Any, float]:
+    recognizer = getattr(_thread_local, "recognizer", None)
+    if recognizer is None:
+        recognizer = factory()
+        _thread_local.recognizer = recognizer
+    started = time.monotonic()
+    return started, recognizer.recognize(image), time.monotonic()
+
+
+def _process_init(factory: Callable[[], RecognizerLike]) -> None:
+    global _process_recognizer
+    _process_recognizer = factory()
+
+
+def _run_in_process(image: np.ndarray) -> tuple[float, Any, float]:
+    started = time.monotonic()
+    result = _process_recognizer.recognize(image)
+    return started, result, time.monotonic()
+
+
+@dataclass
+class PoolStats:
+    """Counters of the classifier pool."""
+
+    classified: int = 0
+    stale_dropped: int = 0
+    errors: int = 0
+    latencies_s: collections.deque[float] = field(default_factory=lambda: collections.deque(maxlen=2048))
+
+
+class ClassifierPool:
+    """N workers taking the newest frame from a ``FrameQueue`` and classifying it off the event loop.
+
+    ``factory`` builds one recognizer per worker (it must be picklable for ``kind="process"``).
+    ``on_result`` receives results in frame order. ``clock`` must be the clock of ``arrival_s``.
+    """
+
+    def __init__(
+        self,
+        queue: FrameQueue,
+        factory: Callable[[], RecognizerLike],
+        on_result: Callable[[Classified], Awaitable[None] | None],
+        *,
+        workers: int = 2,
+        kind: str = "thread",
+        max_age_s: float = 0.3,
+        clock: Callable[[], float] = time.monotonic,
+    ) -> None:
+        self._queue = queue
+        self._factory = factory
+        self._on_result = on_result
+        self._workers = workers
+        self._kind = kind
+        self._max_age_s = max_age_s
+        self._clock = clock
+        self._reorder = ReorderBuffer()
+        self.stats = PoolStats()
+        self.last_result_s: float | None = None
+        self._log = get_logger("classifier_pool")
+        self._executor: concurrent.futures.Executor
+        if kind == "process":
+            self._executor = concurrent.futures.ProcessPoolExecutor(
+                max_workers=workers, initializer=_process_init, initargs=(factory,)
+            )
+        else:
+            self._executor = concurrent.futures.ThreadPoolExecutor(
+                max_workers=workers, thread_name_prefix="classifier"
+            )
+
+    @property
+    def discarded_out_of_order(self) -> int:
+        """Results thrown away because a newer frame's result was already released."""
+        return self._reorder.discarded
+
+    async def run(self) -> None:
+        """Run the workers until cancelled."""
+        try:
+            async with asyncio.TaskGroup() as tg:
+                for i in range(self._workers):
+                    tg.create_task(self._worker(i), name=f"classifier-{i}")
+        finally:
+            self._executor.shutdown(wait=False, cancel_futures=True)
+
+    async def _worker(self, index: int) -> None:
+        loop = asyncio.get_running_loop()
+        while True:
+            frame = await self._queue.get()
+            age = self._clock() - frame.arrival_s
+            if age > self._max_age_s:
+                self.stats.stale_dropped += 1
+                continue
+            self._reorder.started(frame.frame_number)
+            try:
+                if self._kind == "process":
+                    started, detection, finished = await loop.run_in_executor(
+                        self._executor, _run_in_process, frame.image
+                    )
+                else:
+                    started, detection, finished = await loop.run_in_executor(
+                        self._executor, _run_in_thread, self._factory, frame.image
+                    )
+            except Exception as err:  # a recognizer failure must not kill the pipeline
+                self.stats.errors += 1
+                self._log.error("classifier_error", frame_number=frame.frame_number, error=repr(err))
+                ready = self._reorder.abandoned(frame.frame_number)
+            else:
+                result = Classified(frame.frame_number, frame.arrival_s, started, finished, detection)
+                self.stats.classified += 1
+                self.stats.latencies_s.append(finished - frame.arrival_s)
+                ready = self._reorder.finished(result)
+            for item in ready:
+                self.last_result_s = self._clock()
+                out = self._on_result(item)
+                if out is not None:
+                    await out

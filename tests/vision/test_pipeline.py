@@ -1,0 +1,130 @@
+"""Frame queue (newest wins), reorder buffer and the classifier pool with real threads."""
+
+from __future__ import annotations
+
+import asyncio
+import threading
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+from gesture_daemon.vision.pipeline import Classified, ClassifierPool, FrameQueue, ReorderBuffer
+
+
+@dataclass
+class Frame:
+    image: np.ndarray
+    frame_number: int
+    arrival_s: float
+
+
+def _frame(n: int, arrival: float | None = None) -> Frame:
+    return Frame(np.full((4, 4), n % 256, np.uint8), n, time.monotonic() if arrival is None else arrival)
+
+
+async def test_newest_frame_wins_and_drops_are_counted() -> None:
+    q = FrameQueue(3)
+    for n in range(5):
+        q.put(_frame(n))
+    assert len(q) == 3
+    assert q.dropped == 2
+    got = await q.get()
+    assert got.frame_number == 4
+    assert q.dropped == 4  # 2 pushed out, 2 skipped in favour of the newest
+    assert len(q) == 0
+
+
+async def test_get_waits_for_a_frame() -> None:
+    q = FrameQueue(1)
+    task = asyncio.create_task(q.get())
+    await asyncio.sleep(0)
+    assert not task.done()
+    q.put(_frame(7))
+    assert (await asyncio.wait_for(task, 1)).frame_number == 7
+
+
+def _c(n: int) -> Classified:
+    return Classified(n, 0.0, 0.0, 0.0, None)
+
+
+def test_reorder_buffer_releases_in_frame_order() -> None:
+    r = ReorderBuffer()
+    r.started(1)
+    r.started(2)
+    assert r.finished(_c(2)) == []  # 1 still running
+    out = r.finished(_c(1))
+    assert [c.frame_number for c in out] == [1, 2]
+    r.started(3)
+    r.started(4)
+    assert [c.frame_number for c in r.finished(_c(4))] == []
+    assert [c.frame_number for c in r.abandoned(3)] == [4]
+    r.started(2)  # a late, older frame
+    assert r.finished(_c(2)) == []
+    assert r.discarded == 1
+
+
+class SlowRecognizer:
+    def __init__(self, delays: dict[int, float]) -> None:
+        self.delays = delays
+        self.threads: set[str] = set()
+
+    def recognize(self, frame: np.ndarray) -> int:
+        self.threads.add(threading.current_thread().name)
+        time.sleep(self.delays.get(int(frame[0, 0]), 0.0))
+        return int(frame[0, 0])
+
+
+async def test_pool_drops_stale_frames_and_keeps_order() -> None:
+    q = FrameQueue(1)
+    results: list[Classified] = []
+    recognizer = SlowRecognizer({1: 0.05})
+    pool = ClassifierPool(q, lambda: recognizer, results.append, workers=2, max_age_s=0.3)
+    runner = asyncio.create_task(pool.run())
+    q.put(_frame(0, arrival=time.monotonic() - 5.0))  # far too old: never classified
+    await asyncio.sleep(0.01)
+    q.put(_frame(1))
+    await asyncio.sleep(0.005)
+    q.put(_frame(2))
+    for _ in range(200):
+        if len(results) >= 2:
+            break
+        await asyncio.sleep(0.005)
+    runner.cancel()
+    with pytest.raises(asyncio.CancelledError):
+        await runner
+    assert pool.stats.stale_dropped == 1
+    assert [r.frame_number for r in results] == [1, 2]
+    assert [r.detection for r in results] == [1, 2]
+    assert all(name.startswith("classifier") for name in recognizer.threads)
+    assert len(recognizer.threads) == 2  # frame 2 ran while frame 1 was still being classified
+
+
+class Boom:
+    def recognize(self, frame: np.ndarray) -> int:
+        if frame[0, 0] == 3:
+            raise RuntimeError("bad frame")
+        return int(frame[0, 0])
+
+
+async def test_pool_survives_a_recognizer_error() -> None:
+    q = FrameQueue(1)
+    results: list[Classified] = []
+    pool = ClassifierPool(q, Boom, results.append, workers=1)
+    runner = asyncio.create_task(pool.run())
+    q.put(_frame(3))
+    for _ in range(400):
+        if pool.stats.errors:
+            break
+        await asyncio.sleep(0.005)
+    q.put(_frame(4))
+    for _ in range(400):
+        if results:
+            break
+        await asyncio.sleep(0.005)
+    runner.cancel()
+    with pytest.raises(asyncio.CancelledError):
+        await runner
+    assert pool.stats.errors == 1
+    assert [r.frame_number for r in results] == [4]
