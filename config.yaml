@@ -81,6 +81,23 @@ vision:
     little_finger: 0.0
     palm: 0.0
     v_shape: 0.0
+  # True hand height over detected box height, per gesture (fitted on synthetic frames). Default: see below.
+  hand_per_box:
+    fist: 1.0
+    go: 1.0
+    little_finger: 1.0
+    palm: 1.0
+    v_shape: 1.0
+  # Search around the last detection first, then the whole frame. Default: true.
+  tracking: true
+  # Tracking window margin on each side, in box sizes. Default: 0.75.
+  track_margin: 0.75
+  # Boxes at least this big are searched on a half-size frame (0 = off), in px. Default: 64.
+  near_box_px: 64
+  # Pyramid step for boxes of at least `near_box_px`. Default: 1.15.
+  near_scale_factor: 1.15
+  # cv2.setNumThreads for the process (0 = leave OpenCV's default). Default: 0.
+  opencv_threads: 0
   # Classifier workers. Default: 2.
   workers: 2
   # Classifier workers as threads (OpenCV releases the GIL) or processes. Default: thread.
