@@ -1,0 +1,1 @@
+"""Tests of gesture_daemon.link."""
