@@ -1,0 +1,74 @@
+"""``gesture-daemon evaluate --data DIR [--json FILE] [--report DIR] [--labels a=b,...] [--config FILE]``.
+
+Owns: the command line around ``train.evaluate`` and ``train.report``: reading the dataset,
+running the recognizer, printing Table 2 and the other figures, writing JSON and the report.
+Must not: hold evaluation logic.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+from gesture_daemon.commands.detect import settings_and_base
+from gesture_daemon.errors import UserInputError
+from gesture_daemon.logs import get_logger
+from gesture_daemon.train.evaluate import evaluate, load_dataset
+from gesture_daemon.train.report import summary_text, write_report
+from gesture_daemon.vision.recognizer import Recognizer
+
+
+def register(sub: Any) -> None:
+    p = sub.add_parser(
+        "evaluate",
+        help="measure the recognizer on a labelled dataset (the paper's Table 2 and more)",
+        description=(
+            "DIR is a synth dataset (manifest.jsonl), a folder with annotations.csv "
+            "(file,width,height,label,x,y,w,h[,session], like hands-real), or photographs with "
+            "info.dat/bg.txt (DIR/<gesture>/info.dat, or DIR/info.dat with --labels info=GESTURE)."
+        ),
+    )
+    p.add_argument("--data", required=True, metavar="DIR", help="the labelled dataset folder")
+    p.add_argument("--json", metavar="FILE", help="write every figure as JSON to FILE")
+    p.add_argument("--report", metavar="DIR", help="write report.md, table2.png and confusion.png into DIR")
+    p.add_argument(
+        "--labels",
+        metavar="A=B,...",
+        help="map dataset labels to gestures or none; label=gesture@ccw turns the photo 90 degrees first "
+        "(hands-real default: fist=fist,palm=palm,two_fingers=v_shape,one_finger=none,one_finger=go@ccw,"
+        "three_fingers=none,four_fingers=none)",
+    )
+    p.add_argument("--config", metavar="FILE", help="config file (default: built-in settings)")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    settings, base = settings_and_base(args.config)
+    data = Path(args.data)
+    samples = load_dataset(data, args.labels)
+    recognizer = Recognizer(settings.vision, base)
+    log = get_logger("evaluate")
+    log.debug("evaluation_started", dataset=str(data), frames=len(samples))
+    result = evaluate(recognizer, samples, dataset=str(data))
+    result.cascades = {
+        g: {"stages": i.stages, "weak_classifiers": i.weak_classifiers}
+        for g, i in recognizer.cascade_infos.items()
+    }
+    out = result.to_json()
+    print(summary_text(out))
+    if args.json:
+        path = Path(args.json)
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(json.dumps(out, indent=1), encoding="utf-8")
+        except OSError as err:
+            raise UserInputError(f"--json {path}: cannot write ({err.strerror})") from None
+    if args.report:
+        try:
+            written = write_report(out, Path(args.report))
+        except OSError as err:
+            raise UserInputError(f"--report {args.report}: cannot write ({err})") from None
+        print("report: " + ", ".join(str(p) for p in written.values()))
+    return 0

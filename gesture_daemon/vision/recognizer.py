@@ -1,0 +1,440 @@
+"""The five-gesture recognizer: one frame in, at most one gesture out.
+
+Owns: loading the five cascades (stock ``cv2.CascadeClassifier``), scanning a frame with them,
+grouping raw windows into detections, the per-gesture score, resolving frames where several
+cascades fire, the tracking window around the last detection, and the distance of the winner.
+Must not: know about the drone, the debouncer or the frame queue; it keeps no state except the
+last detection (for the tracking window) and is used by one worker at a time.
+
+Theory of operation
+-------------------
+1. The frame is converted to grey once; every cascade scans that one image.
+2. Each cascade runs ``detectMultiScale3(..., minNeighbors=0, outputRejectLevels=True)``, which
+   returns every window that passed all stages with its last-stage sum (its "level weight").
+   The raw windows are grouped here with OpenCV's own rule (``groupRectangles`` with eps 0.2:
+   similar boxes clustered transitively, a cluster kept when it has more than ``min_neighbors``
+   members, small clusters inside bigger ones dropped), so each group keeps both its member count
+   and its best level weight, which OpenCV's grouped outputs never give together.
+3. Scores are made comparable across cascades without fitted constants: the level weight is
+   turned into a margin over the last stage's threshold, divided by the largest margin that stage
+   can produce (from its leaf values), so 0 = barely passed and 1 = the strongest possible window;
+   the member count enters as ``n / (n + 4)``. ``score = 0.5 * margin + 0.5 * support``, in [0, 1].
+4. Resolution: candidates below their gesture's ``score_thresholds`` are dropped; the highest score
+   wins (ties: more members, then the bigger box). Candidates of other gestures that overlap the
+   winner are the same hand seen by a wrong cascade and are discarded with it.
+5. Speed: boxes of at least ``near_box_px`` are searched on a half-size frame with the coarser
+   ``near_scale_factor`` (a near hand is large, so a coarser step loses little); smaller boxes on
+   the full frame with ``scale_factor``. With ``tracking`` on, the next frame is searched first in a
+   window around the last detection at nearby scales only; the whole frame is searched when that
+   finds nothing.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from gesture_daemon.config import GESTURES, VisionConfig
+from gesture_daemon.errors import UserInputError
+from gesture_daemon.logs import get_logger
+from gesture_daemon.vision.distance import estimate_distance_m
+
+Box = tuple[int, int, int, int]
+
+GROUP_EPS = 0.2
+"""OpenCV's ``detectMultiScale`` grouping tolerance."""
+
+SUPPORT_HALF = 4.0
+"""Member count at which the support term of the score is one half."""
+
+OVERLAP_IOU = 0.3
+"""Boxes of two gestures overlapping this much are taken to be the same hand."""
+
+
+class CascadeLoadError(UserInputError):
+    """A cascade file that is missing or that OpenCV cannot load."""
+
+
+@dataclass(frozen=True)
+class Detection:
+    """The recognizer's answer for one frame."""
+
+    gesture: str
+    box: Box
+    score: float
+    distance_m: float
+    neighbors: int
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One grouped detection of one cascade, before resolution."""
+
+    gesture: str
+    box: Box
+    level_weight: float
+    neighbors: int
+    score: float
+
+
+@dataclass(frozen=True)
+class CascadeInfo:
+    """What the score needs to know about a cascade file."""
+
+    window: tuple[int, int]
+    stages: int
+    weak_classifiers: int
+    last_threshold: float
+    last_max_sum: float
+
+
+def read_cascade_info(path: Path) -> CascadeInfo:
+    """Window size, stage count and the last stage's threshold and largest possible sum."""
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as err:
+        raise CascadeLoadError(f"{path}: not a readable cascade XML ({err})") from None
+    cascade = root.find("./*")
+    if cascade is None:
+        raise CascadeLoadError(f"{path}: empty XML")
+    width = cascade.findtext("width")
+    height = cascade.findtext("height")
+    stages = cascade.findall("./stages/_")
+    if width is None or height is None or not stages:
+        raise CascadeLoadError(f"{path}: not a new-format cascade (width, height and stages needed)")
+    weak = 0
+    for stage in stages:
+        weak += len(stage.findall("./weakClassifiers/_"))
+    last = stages[-1]
+    max_sum = 0.0
+    for tree in last.findall("./weakClassifiers/_"):
+        leaves = (tree.findtext("leafValues") or "").split()
+        if leaves:
+            max_sum += max(float(v) for v in leaves)
+    try:
+        threshold = float(last.findtext("stageThreshold") or "nan")
+        window = (int(width), int(height))
+    except ValueError:
+        raise CascadeLoadError(f"{path}: malformed numbers in the cascade") from None
+    if not math.isfinite(threshold):
+        raise CascadeLoadError(f"{path}: last stage has no threshold")
+    return CascadeInfo(window, len(stages), weak, threshold, max_sum)
+
+
+@dataclass
+class _Cascade:
+    gesture: str
+    classifier: cv2.CascadeClassifier
+    info: CascadeInfo
+
+
+PROJECT_ROOT = Path(__file__).resolve().parents[2]
+"""The source checkout, whose ``cascades/`` holds the shipped cascades."""
+
+
+def cascades_folder(config: VisionConfig, base_dir: Path | None = None) -> Path:
+    """Where the cascades are: absolute as configured, else the first of ``base_dir`` (the config
+    file's folder), the working directory and the project root that has the folder."""
+    folder = config.cascades_dir
+    if folder.is_absolute():
+        return folder
+    roots = [r for r in (base_dir, Path.cwd(), PROJECT_ROOT) if r is not None]
+    for root in roots:
+        if (root / folder).is_dir():
+            return root / folder
+    return roots[0] / folder
+
+
+def load_cascades(config: VisionConfig, base_dir: Path | None = None) -> list[_Cascade]:
+    """Load the configured cascades, in ``GESTURES`` order; a missing or broken one is a user error."""
+    folder = cascades_folder(config, base_dir)
+    out = []
+    for gesture in GESTURES:
+        name = config.cascades.get(gesture)
+        if not name:
+            continue
+        path = folder / name
+        if not path.is_file():
+            raise CascadeLoadError(f"cascade for {gesture} not found: {path}")
+        info = read_cascade_info(path)
+        classifier = cv2.CascadeClassifier()
+        try:
+            loaded = classifier.load(str(path)) and not classifier.empty()
+        except cv2.error:
+            loaded = False
+        if not loaded:
+            raise CascadeLoadError(f"{path}: OpenCV could not load this cascade")
+        out.append(_Cascade(gesture, classifier, info))
+    if not out:
+        raise CascadeLoadError("no cascades configured (vision.cascades is empty)")
+    return out
+
+
+def iou(a: Box, b: Box) -> float:
+    """Intersection over union of two (x, y, w, h) boxes."""
+    ax, ay, aw, ah = a
+    bx, by, bw, bh = b
+    ix = max(0, min(ax + aw, bx + bw) - max(ax, bx))
+    iy = max(0, min(ay + ah, by + bh) - max(ay, by))
+    inter = ix * iy
+    union = aw * ah + bw * bh - inter
+    return inter / union if union > 0 else 0.0
+
+
+def group_windows(
+    rects: np.ndarray, weights: np.ndarray, min_neighbors: int, eps: float = GROUP_EPS
+) -> list[tuple[Box, int, float]]:
+    """OpenCV's ``groupRectangles`` rule, keeping (box, members, best weight) per kept cluster.
+
+    ``rects`` is an (N, 4) array of raw windows, ``weights`` their last-stage sums. With
+    ``min_neighbors`` 0 every raw window is its own detection.
+    """
+    n = len(rects)
+    if n == 0:
+        return []
+    r = np.asarray(rects, dtype=np.int64).reshape(-1, 4)
+    w = np.asarray(weights, dtype=np.float64).reshape(-1)
+    if min_neighbors <= 0:
+        return [((int(a), int(b), int(c), int(d)), 1, float(s)) for (a, b, c, d), s in zip(r, w)]
+    x, y, ww, hh = r[:, 0], r[:, 1], r[:, 2], r[:, 3]
+    delta = eps * (np.minimum.outer(ww, ww) + np.minimum.outer(hh, hh)) * 0.5
+    similar = (
+        (np.abs(x[:, None] - x[None, :]) <= delta)
+        & (np.abs(y[:, None] - y[None, :]) <= delta)
+        & (np.abs((x + ww)[:, None] - (x + ww)[None, :]) <= delta)
+        & (np.abs((y + hh)[:, None] - (y + hh)[None, :]) <= delta)
+    )
+    parent = list(range(n))
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    ii, jj = np.nonzero(np.triu(similar, 1))
+    for i, j in zip(ii.tolist(), jj.tolist()):
+        ri, rj = find(i), find(j)
+        if ri != rj:
+            parent[rj] = ri
+    labels = np.array([find(i) for i in range(n)])
+    clusters = []
+    for lab in np.unique(labels):
+        members = labels == lab
+        count = int(members.sum())
+        if count <= min_neighbors:
+            continue
+        mean = r[members].sum(axis=0) / count
+        box = (int(mean[0]), int(mean[1]), int(mean[2]), int(mean[3]))
+        clusters.append((box, count, float(w[members].max())))
+    kept = []
+    for i, (bi, ni, si) in enumerate(clusters):
+        inside = False
+        for j, (bj, nj, _) in enumerate(clusters):
+            if i == j:
+                continue
+            dx, dy = int(bj[2] * eps), int(bj[3] * eps)
+            if (
+                bi[0] >= bj[0] - dx
+                and bi[1] >= bj[1] - dy
+                and bi[0] + bi[2] <= bj[0] + bj[2] + dx
+                and bi[1] + bi[3] <= bj[1] + bj[3] + dy
+                and (nj > max(3, ni) or ni < 3)
+            ):
+                inside = True
+                break
+        if not inside:
+            kept.append((bi, ni, si))
+    return kept
+
+
+def candidate_score(level_weight: float, neighbors: int, info: CascadeInfo) -> float:
+    """The comparable score in [0, 1] of a grouped detection (see the module docstring)."""
+    span = info.last_max_sum - info.last_threshold
+    margin = (level_weight - info.last_threshold) / span if span > 0 else 0.0
+    margin = min(1.0, max(0.0, margin))
+    support = neighbors / (neighbors + SUPPORT_HALF) if neighbors > 0 else 0.0
+    return 0.5 * margin + 0.5 * support
+
+
+def resolve(
+    candidates: Iterable[Candidate], thresholds: Mapping[str, float] | None = None
+) -> Candidate | None:
+    """Pick at most one candidate: best score over its gesture's threshold (see step 4 above)."""
+    thresholds = thresholds or {}
+    eligible = [c for c in candidates if c.score >= thresholds.get(c.gesture, 0.0)]
+    if not eligible:
+        return None
+    return max(eligible, key=lambda c: (c.score, c.neighbors, c.box[2] * c.box[3]))
+
+
+@dataclass(frozen=True)
+class _Band:
+    scale: float
+    factor: float
+    min_px: int
+    max_px: int
+
+
+class Recognizer:
+    """Five cascades over a frame, resolved to at most one ``Detection``."""
+
+    def __init__(self, config: VisionConfig, base_dir: Path | None = None) -> None:
+        self.config = config
+        self._log = get_logger("vision")
+        if config.opencv_threads > 0:
+            cv2.setNumThreads(config.opencv_threads)
+        self._cascades = load_cascades(config, base_dir)
+        self._last: Detection | None = None
+        self.track_hits = 0
+        self.full_searches = 0
+
+    @property
+    def gestures(self) -> tuple[str, ...]:
+        """The gestures this recognizer can report."""
+        return tuple(c.gesture for c in self._cascades)
+
+    @property
+    def cascade_infos(self) -> dict[str, CascadeInfo]:
+        """Per gesture: window, stages, weak classifiers, last-stage threshold."""
+        return {c.gesture: c.info for c in self._cascades}
+
+    def reset(self) -> None:
+        """Forget the last detection (the next frame gets a full search)."""
+        self._last = None
+
+    # -- scanning -----------------------------------------------------------------------------
+
+    def _bands(self, width: int, height: int, lo: int, hi: int, fast: bool) -> list[_Band]:
+        cfg = self.config
+        split = cfg.near_box_px
+        if not fast or split <= 0 or split >= hi or split < 2 * max(self._window()):
+            return [_Band(1.0, cfg.scale_factor, lo, hi)]
+        bands = []
+        if lo < split:
+            bands.append(_Band(1.0, cfg.scale_factor, lo, split))
+        bands.append(_Band(0.5, cfg.near_scale_factor, max(lo, split), hi))
+        return bands
+
+    def _window(self) -> tuple[int, int]:
+        return max((c.info.window for c in self._cascades), key=lambda wh: wh[0] * wh[1])
+
+    def _scan(
+        self, grey: np.ndarray, bands: Sequence[_Band], offset: tuple[int, int] = (0, 0)
+    ) -> list[Candidate]:
+        halves: dict[float, np.ndarray] = {1.0: grey}
+        out: list[Candidate] = []
+        for cascade in self._cascades:
+            rects_all: list[np.ndarray] = []
+            weights_all: list[np.ndarray] = []
+            for band in bands:
+                img = halves.get(band.scale)
+                if img is None:
+                    h, w = grey.shape[:2]
+                    size = (max(1, round(w * band.scale)), max(1, round(h * band.scale)))
+                    img = cv2.resize(grey, size, interpolation=cv2.INTER_AREA)
+                    halves[band.scale] = img
+                win_w, win_h = cascade.info.window
+                lo = max(win_h, round(band.min_px * band.scale))
+                hi = round(band.max_px * band.scale)
+                if hi < lo or img.shape[0] < win_h or img.shape[1] < win_w:
+                    continue
+                rects, _levels, weights = cascade.classifier.detectMultiScale3(
+                    img,
+                    scaleFactor=band.factor,
+                    minNeighbors=0,
+                    minSize=(round(lo * win_w / win_h), lo),
+                    maxSize=(round(hi * win_w / win_h), hi),
+                    outputRejectLevels=True,
+                )
+                if len(rects):
+                    r = np.asarray(rects, dtype=np.float64).reshape(-1, 4) / band.scale
+                    rects_all.append(np.rint(r).astype(np.int64))
+                    weights_all.append(np.asarray(weights, dtype=np.float64).reshape(-1))
+            if not rects_all:
+                continue
+            groups = group_windows(
+                np.vstack(rects_all), np.concatenate(weights_all), self.config.min_neighbors
+            )
+            for (x, y, w, h), n, lw in groups:
+                box = (x + offset[0], y + offset[1], w, h)
+                out.append(Candidate(cascade.gesture, box, lw, n, candidate_score(lw, n, cascade.info)))
+        return out
+
+    def _size_range(self, width: int, height: int) -> tuple[int, int]:
+        lo = self.config.min_size_px
+        hi = self.config.max_size_px or min(width, height)
+        return lo, min(hi, min(width, height))
+
+    def candidates(self, frame: np.ndarray, fast: bool = True) -> list[Candidate]:
+        """Every grouped detection of every cascade over the whole frame (no tracking, no thresholds)."""
+        grey = to_grey(frame)
+        h, w = grey.shape[:2]
+        lo, hi = self._size_range(w, h)
+        return self._scan(grey, self._bands(w, h, lo, hi, fast))
+
+    def recognize(self, frame: np.ndarray) -> Detection | None:
+        """The frame's gesture, or None; uses the tracking window when enabled."""
+        grey = to_grey(frame)
+        h, w = grey.shape[:2]
+        lo, hi = self._size_range(w, h)
+        thresholds = self.config.score_thresholds
+        winner: Candidate | None = None
+        if self.config.tracking and self._last is not None:
+            winner = resolve(self._track(grey, self._last.box, lo, hi), thresholds)
+            if winner is not None:
+                self.track_hits += 1
+        if winner is None:
+            self.full_searches += 1
+            winner = resolve(self._scan(grey, self._bands(w, h, lo, hi, True)), thresholds)
+        detection = None if winner is None else self._detection(winner, w, h)
+        self._last = detection
+        return detection
+
+    def recognize_naive(self, frame: np.ndarray) -> Detection | None:
+        """The baseline: every cascade over the whole frame at ``scale_factor``, no tracking."""
+        grey = to_grey(frame)
+        h, w = grey.shape[:2]
+        lo, hi = self._size_range(w, h)
+        winner = resolve(self._scan(grey, self._bands(w, h, lo, hi, False)), self.config.score_thresholds)
+        return None if winner is None else self._detection(winner, w, h)
+
+    def _track(self, grey: np.ndarray, box: Box, lo: int, hi: int) -> list[Candidate]:
+        x, y, bw, bh = box
+        m = self.config.track_margin
+        h, w = grey.shape[:2]
+        x0, y0 = max(0, int(x - m * bw)), max(0, int(y - m * bh))
+        x1, y1 = min(w, int(x + bw + m * bw)), min(h, int(y + bh + m * bh))
+        roi = grey[y0:y1, x0:x1]
+        t_lo = max(lo, int(bh / 1.5))
+        t_hi = min(hi, int(bh * 1.5) + 1, roi.shape[0], roi.shape[1])
+        if t_hi < t_lo:
+            return []
+        band = _Band(1.0, self.config.scale_factor, t_lo, t_hi)
+        if bh >= 2 * self.config.near_box_px > 0:
+            band = _Band(0.5, self.config.near_scale_factor, t_lo, t_hi)
+        return self._scan(roi, [band], offset=(x0, y0))
+
+    def _detection(self, c: Candidate, width: int, height: int) -> Detection:
+        ratio = self.config.hand_per_box.get(c.gesture, 1.0)
+        distance = estimate_distance_m(c.box[3], self.config.camera, width, height, ratio)
+        return Detection(c.gesture, c.box, round(c.score, 4), distance, c.neighbors)
+
+
+def to_grey(frame: np.ndarray) -> np.ndarray:
+    """8-bit grey image of a BGR, BGRA or grey frame."""
+    if frame.dtype != np.uint8:
+        raise ValueError(f"frames must be 8-bit, got {frame.dtype}")
+    if frame.ndim == 2:
+        return frame
+    if frame.ndim == 3 and frame.shape[2] == 3:
+        return cv2.cvtColor(frame, cv2.COLOR_BGR2GRAY)
+    if frame.ndim == 3 and frame.shape[2] == 4:
+        return cv2.cvtColor(frame, cv2.COLOR_BGRA2GRAY)
+    raise ValueError(f"unsupported frame shape {frame.shape}")
