@@ -325,7 +325,7 @@ _DEMO = struct.Struct("<IIfffifff")  # the first 36 payload bytes; the rest is d
 _DEMO_PAYLOAD_SIZE = 144
 _RAW = struct.Struct("<3H3h2hI9HIih")
 _PHYS = struct.Struct("<fH3f3f3I")
-_ALT = struct.Struct("<ifiifff3fI2fI")
+_ALT = struct.Struct("<ifiiff3fI2fI")
 
 
 @dataclass(frozen=True, slots=True)

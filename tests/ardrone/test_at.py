@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 import struct
 
@@ -127,7 +128,10 @@ def test_config_values_are_quoted_in_sdk_format() -> None:
     assert enc(at.config("control:euler_angle_max", 0.52)) == (
         b'AT*CONFIG=1,"control:euler_angle_max","0.520000"\r'
     )
-    assert enc(at.config("leds:leds_anim", "9,1073741824,3")) == b'AT*CONFIG=1,"leds:leds_anim","9,1073741824,3"\r'
+    assert (
+        enc(at.config("leds:leds_anim", "9,1073741824,3"))
+        == b'AT*CONFIG=1,"leds:leds_anim","9,1073741824,3"\r'
+    )
     assert enc(at.config_ids("aaaaaaaa", "bbbbbbbb", "cccccccc")) == (
         b'AT*CONFIG_IDS=1,"aaaaaaaa","bbbbbbbb","cccccccc"\r'
     )
@@ -135,7 +139,13 @@ def test_config_values_are_quoted_in_sdk_format() -> None:
 
 @pytest.mark.parametrize(
     ("key", "value"),
-    [("general:x", 'a"b'), ("general:x", "a\rb"), ("nokey", "1"), ("a:b:c", "1"), ("general:x", float("nan"))],
+    [
+        ("general:x", 'a"b'),
+        ("general:x", "a\rb"),
+        ("nokey", "1"),
+        ("a:b:c", "1"),
+        ("general:x", float("nan")),
+    ],
 )
 def test_config_refuses_unquotable_input(key: str, value: object) -> None:
     with pytest.raises(CommandValueError):
@@ -173,7 +183,7 @@ def test_datagrams_never_exceed_1024_and_never_split_a_command() -> None:
         assert len(d) <= at.MAX_DATAGRAM
         assert d.endswith(b"\r") and d.startswith(b"AT*CONFIG=")
     # greedy packing: the next command would not have fitted in the previous datagram
-    for first, second in zip(datagrams, datagrams[1:]):
+    for first, second in itertools.pairwise(datagrams):
         nxt = second.split(b"\r", 1)[0] + b"\r"
         assert len(first) + len(nxt) > at.MAX_DATAGRAM
 
@@ -188,7 +198,7 @@ def test_a_single_command_over_1024_bytes_raises_and_consumes_nothing() -> None:
 
 def test_at_command_validates_args() -> None:
     with pytest.raises(CommandValueError):
-        at.AtCommand("REF", (True,))  # type: ignore[arg-type]
+        at.AtCommand("REF", (True,))
     with pytest.raises(CommandValueError):
         at.AtCommand("bad name", ())
     with pytest.raises(CommandValueError):
