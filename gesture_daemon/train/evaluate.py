@@ -12,9 +12,10 @@ Definitions (also in cascades/README.md)
   matches a truth box of that gesture: IoU >= 0.3, or the output box's centre inside the truth box
   (cascade boxes are square, hand boxes are often tall, so IoU alone punishes a right answer).
   A gesture-free frame is correct when the output is None.
-- The confusion matrix counts each gesture frame once, under the truth gesture of its largest
-  box; the predicted column is the output gesture when its box matches a truth box, else ``none``
-  (a detection somewhere else, counted in ``mislocated``).
+- The confusion matrix counts each frame once, under the truth gesture of its largest box (or
+  ``none``); the predicted column is the output gesture when its box matches any labelled hand
+  (or the frame is gesture-free), else ``none`` (a detection away from every hand, counted in
+  ``mislocated``).
 - Distance bands: ``lt3ft`` is a truth distance below 3 ft (0.9144 m), ``gt3ft`` at or beyond.
 - Label mapping (``--labels a=b,...``): each source label maps to one of the five gestures or
   ``none``; ``label=gesture@ccw`` (or ``@cw``, ``@cw+mirror``) also turns the photograph by 90
@@ -374,13 +375,14 @@ def judge(sample: Sample, detection: Any, seconds: float) -> FrameResult:
     if detection is None:
         return FrameResult(sample, NONE, False, sample.gesture == NONE, seconds)
     box = as_box(detection.box)
-    located = any(t.gesture == detection.gesture and box_matches(box, t.box) for t in sample.objects)
-    predicted = detection.gesture if located or sample.gesture == NONE else NONE
+    correct = any(t.gesture == detection.gesture and box_matches(box, t.box) for t in sample.objects)
+    on_a_hand = any(box_matches(box, t.box) for t in sample.objects)
+    predicted = detection.gesture if on_a_hand or sample.gesture == NONE else NONE
     return FrameResult(
         sample,
         predicted,
-        located,
-        located,
+        on_a_hand,
+        correct,
         seconds,
         box,
         float(detection.score),

@@ -12,7 +12,7 @@ Theory of operation
 2. Each cascade runs ``detectMultiScale3(..., minNeighbors=0, outputRejectLevels=True)``, which
    returns every window that passed all stages with its last-stage sum (its "level weight").
    The raw windows are grouped here with OpenCV's own rule (``groupRectangles`` with eps 0.2:
-   similar boxes clustered transitively, a cluster kept when it has more than ``min_neighbors``
+   similar boxes clustered transitively, averaged and rounded, a cluster kept when it has more than ``min_neighbors``
    members, small clusters inside bigger ones dropped), so each group keeps both its member count
    and its best level weight, which OpenCV's grouped outputs never give together.
 3. Scores are made comparable across cascades without fitted constants: the level weight is
@@ -230,7 +230,7 @@ def group_windows(
         count = int(members.sum())
         if count <= min_neighbors:
             continue
-        mean = r[members].sum(axis=0) / count
+        mean = np.rint(r[members].sum(axis=0) * (1.0 / count))  # OpenCV's saturate_cast rounds
         box = (int(mean[0]), int(mean[1]), int(mean[2]), int(mean[3]))
         clusters.append((box, count, float(w[members].max())))
     kept = []
