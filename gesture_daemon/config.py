@@ -240,6 +240,9 @@ class ControlConfig(_Model):
     standoff_tolerance_m: float = Field(
         0.15, gt=0, description="Dead band around the stand-off distance, in metres."
     )
+    takeoff_timeout_s: float = Field(
+        5.0, gt=0, le=30, description="Take-off not started this long after the command: give up (land bit), in s."
+    )
     mapping: dict[FlightPhase, dict[str, list[Binding]]] = Field(
         default_factory=_default_mapping,
         description="Gesture meanings per flight phase (`landed`, `flying`); longer holds override shorter.",

@@ -1,0 +1,236 @@
+"""The gesture debouncer: raw classifier verdicts in, one stable gesture (with its onset) out.
+
+Owns: the K-of-N window over classified frames, which frames count, the stable gesture, its onset
+time and episode number, the operator-distance estimate. Must not: know about flight phases,
+mapping, sockets, OpenCV or clocks (time is passed in).
+
+Theory of operation
+-------------------
+Every fresh classifier result enters a window of the last N results. A result *counts* for its
+gesture when the gesture is one of the five, ``score >= min_score`` and ``distance_m`` is known and
+within ``[min_distance_m, max_distance_m]`` (a detection without a distance is implausible: it does
+not count). A gesture is *stable* when it counts in at least K of the N results in the window. When
+several gestures reach K (possible only when K <= N/2) the current stable one is kept; otherwise the
+one with the most counts wins, ties going to the most recently seen.
+
+Each stable gesture is an *episode* with an ``onset_s`` (the time of the result that made it stable),
+a ``last_seen_s`` (the newest result that counted for it) and an ``episode`` number that grows by one
+at every onset. Hold times are measured from ``onset_s``. A gesture that goes away and comes back is
+a new episode (a fresh, deliberate gesture).
+
+Transitions (``lost_after_s`` is ``watchdog.operator_lost_s``):
+
+| stable | input                                                     | next stable | change     |
+|--------|-----------------------------------------------------------|-------------|------------|
+| none   | a result makes gesture G count K of N                     | G           | recognized |
+| G      | a result keeps G at K or more                             | G           | (none)     |
+| G      | a result drops G below K and H reaches K                  | H           | released G, recognized H |
+| G      | a result drops G below K and nothing reaches K            | none        | released   |
+| G      | ``now - last_seen_s >= lost_after_s`` (no sighting)        | none        | lost; window emptied |
+| any    | a result arrives ``lost_after_s`` or more after the previous one | (as above) | window emptied first |
+
+Emptying the window on a gap means a gesture after a silence must be debounced from scratch.
+"""
+
+from __future__ import annotations
+
+import math
+import statistics
+from collections import deque
+from dataclasses import dataclass
+from typing import Literal
+
+from gesture_daemon.config import GESTURES
+
+
+@dataclass(frozen=True)
+class StableGesture:
+    """The gesture currently held, with the time it became stable and its episode number."""
+
+    gesture: str
+    onset_s: float
+    last_seen_s: float
+    episode: int
+
+    def held_s(self, now: float) -> float:
+        """How long this gesture has been stable at ``now``."""
+        return max(0.0, now - self.onset_s)
+
+
+@dataclass(frozen=True)
+class GestureChange:
+    """A change of the stable gesture: ``recognized``, ``released`` (replaced or faded) or ``lost``."""
+
+    kind: Literal["recognized", "released", "lost"]
+    gesture: str
+    time_s: float
+    held_s: float
+    episode: int
+    score: float | None = None
+    distance_m: float | None = None
+
+
+@dataclass(frozen=True)
+class _Entry:
+    time_s: float
+    gesture: str | None  # the gesture this result counts for, or None
+    distance_m: float | None
+    score: float
+
+
+class Debouncer:
+    """K-of-N debouncer over classified frames. Feed with ``add``; age with ``expire``."""
+
+    def __init__(
+        self,
+        *,
+        k: int,
+        n: int,
+        min_score: float,
+        min_distance_m: float,
+        max_distance_m: float,
+        lost_after_s: float,
+    ) -> None:
+        self._window: deque[_Entry] = deque(maxlen=n)
+        self._stable: StableGesture | None = None
+        self._episode = 0
+        self._last_result_s: float | None = None
+        self.counted = 0
+        """Results that counted for a gesture."""
+        self.not_counted: dict[str, int] = {"no_hand": 0, "unknown_gesture": 0, "low_score": 0, "distance": 0}
+        """Results that did not count, by reason."""
+        self.configure(
+            k=k,
+            n=n,
+            min_score=min_score,
+            min_distance_m=min_distance_m,
+            max_distance_m=max_distance_m,
+            lost_after_s=lost_after_s,
+        )
+
+    def configure(
+        self,
+        *,
+        k: int,
+        n: int,
+        min_score: float,
+        min_distance_m: float,
+        max_distance_m: float,
+        lost_after_s: float,
+    ) -> None:
+        """Replace the thresholds (SIGHUP). The newest ``n`` results and the stable gesture are kept."""
+        if not 1 <= k <= n:
+            raise ValueError(f"need 1 <= k <= n, got k={k} n={n}")
+        self.k = k
+        self.n = n
+        self.min_score = min_score
+        self.min_distance_m = min_distance_m
+        self.max_distance_m = max_distance_m
+        self.lost_after_s = lost_after_s
+        if self._window.maxlen != n:
+            self._window = deque(self._window, maxlen=n)
+
+    @property
+    def stable(self) -> StableGesture | None:
+        """The stable gesture, or None."""
+        return self._stable
+
+    def _classify(self, gesture: str | None, score: float, distance_m: float | None) -> str | None:
+        if gesture is None:
+            self.not_counted["no_hand"] += 1
+            return None
+        if gesture not in GESTURES:
+            self.not_counted["unknown_gesture"] += 1
+            return None
+        if not math.isfinite(score) or score < self.min_score:
+            self.not_counted["low_score"] += 1
+            return None
+        if (
+            distance_m is None
+            or not math.isfinite(distance_m)
+            or not self.min_distance_m <= distance_m <= self.max_distance_m
+        ):
+            self.not_counted["distance"] += 1
+            return None
+        self.counted += 1
+        return gesture
+
+    def add(
+        self, gesture: str | None, score: float, distance_m: float | None, now: float
+    ) -> list[GestureChange]:
+        """Add one fresh classifier result at ``now``; return the stable-gesture changes it caused."""
+        changes = self.expire(now)
+        if self._last_result_s is not None and now - self._last_result_s >= self.lost_after_s:
+            self._window.clear()
+        self._last_result_s = now
+        counted = self._classify(gesture, score, distance_m)
+        entry = _Entry(now, counted, distance_m if counted is not None else None, score)
+        self._window.append(entry)
+
+        counts: dict[str, int] = {}
+        last_index: dict[str, int] = {}
+        for i, e in enumerate(self._window):
+            if e.gesture is not None:
+                counts[e.gesture] = counts.get(e.gesture, 0) + 1
+                last_index[e.gesture] = i
+        qualified = [g for g, c in counts.items() if c >= self.k]
+
+        current = self._stable
+        if current is not None and current.gesture in qualified:
+            if counted == current.gesture:
+                self._stable = StableGesture(current.gesture, current.onset_s, now, current.episode)
+            return changes
+        winner: str | None = None
+        if qualified:
+            winner = max(qualified, key=lambda g: (counts[g], last_index[g]))
+        if current is not None:
+            changes.append(
+                GestureChange("released", current.gesture, now, current.held_s(now), current.episode)
+            )
+            self._stable = None
+        if winner is not None:
+            self._episode += 1
+            last_seen = max(e.time_s for e in self._window if e.gesture == winner)
+            self._stable = StableGesture(winner, now, last_seen, self._episode)
+            changes.append(
+                GestureChange(
+                    "recognized",
+                    winner,
+                    now,
+                    0.0,
+                    self._episode,
+                    score=score if counted == winner else None,
+                    distance_m=self._median_distance(winner),
+                )
+            )
+        return changes
+
+    def expire(self, now: float) -> list[GestureChange]:
+        """Drop the stable gesture when it has not been seen for ``lost_after_s``."""
+        current = self._stable
+        if current is None or now - current.last_seen_s < self.lost_after_s:
+            return []
+        self._stable = None
+        self._window.clear()
+        return [GestureChange("lost", current.gesture, now, current.held_s(now), current.episode)]
+
+    def last_seen_s(self, gesture: str) -> float | None:
+        """The newest time ``gesture`` counted in the window, or None."""
+        times = [e.time_s for e in self._window if e.gesture == gesture]
+        return max(times) if times else None
+
+    def _median_distance(self, gesture: str | None = None) -> float | None:
+        ds = [
+            e.distance_m
+            for e in self._window
+            if e.distance_m is not None and (gesture is None or e.gesture == gesture)
+        ]
+        return statistics.median(ds) if ds else None
+
+    def operator_distance_m(self, now: float) -> float | None:
+        """Median distance of the counted results in the window, if at least K counted and the newest
+        is younger than ``lost_after_s``; otherwise None (the operator's distance is not known)."""
+        counted = [e for e in self._window if e.gesture is not None]
+        if len(counted) < self.k or now - counted[-1].time_s >= self.lost_after_s:
+            return None
+        return self._median_distance()
