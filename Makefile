@@ -36,5 +36,14 @@ bench: $(STAMP)
 cascades: $(STAMP)
 	$(BIN)/python -m gesture_daemon.train.make_cascades --out cascades --hands $(HANDS)
 
+# The systemd service: a venv in $(PREFIX)/opt/gesture-daemon/venv, the unit, the config (kept if changed).
+PREFIX ?= /
+INSTALL_FLAGS ?=
+install: $(STAMP)
+	$(BIN)/gesture-daemon install-service --prefix $(PREFIX) $(INSTALL_FLAGS)
+
+uninstall: $(STAMP)
+	$(BIN)/gesture-daemon install-service --uninstall --prefix $(PREFIX) $(INSTALL_FLAGS)
+
 clean:
 	rm -rf $(VENV) build *.egg-info .mypy_cache .ruff_cache .pytest_cache

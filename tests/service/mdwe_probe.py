@@ -118,7 +118,7 @@ def exercise_stack() -> None:
     img = (rng.random((368, 640, 3)) * 255).astype(np.uint8)
     cv2.rectangle(img, (200, 100), (300, 220), (255, 255, 255), -1)
     gray = cv2.equalizeHist(cv2.cvtColor(img, cv2.COLOR_BGR2GRAY))
-    xml = os.path.join(cv2.data.haarcascades, "haarcascade_frontalface_default.xml")
+    xml = os.path.join(cv2.data.haarcascades, "haarcascade_frontalface_default.xml")  # type: ignore[attr-defined]
 
     def detect(scale: float) -> int:
         cascade = cv2.CascadeClassifier(xml)
@@ -128,7 +128,8 @@ def exercise_stack() -> None:
     with ThreadPoolExecutor(2) as pool:
         list(pool.map(detect, [1.1, 1.2]))
     ok, jpeg = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, 90])
-    assert ok and cv2.imdecode(jpeg, cv2.IMREAD_COLOR).shape == img.shape
+    back = cv2.imdecode(jpeg, cv2.IMREAD_COLOR)
+    assert ok and back is not None and back.shape == img.shape
     print("ok opencv", flush=True)
 
     buf = io.BytesIO()
