@@ -71,7 +71,7 @@ NAVDATA_MAGIC_ALT = 0x55667789
 NAVDATA_HEADER_SIZE = 16
 CHECKSUM_TAG = 0xFFFF
 _CHECKSUM_SIZE = 8
-_MAGIC_BYTES = (struct.pack("<I", NAVDATA_MAGIC), struct.pack("<I", NAVDATA_MAGIC_ALT))
+_MAGIC_TAIL = b"\x77\x66\x55"  # the three high bytes shared by both magics (little-endian)
 
 
 class Tag(IntEnum):
@@ -524,14 +524,15 @@ def iter_navdata_stream(blob: bytes | bytearray | memoryview) -> Iterator[Navdat
 
 
 def _find_magic(data: bytes, pos: int) -> int:
-    """Offset of the next 0x55667788 or 0x55667789 at or after ``pos``, or -1."""
-    a = data.find(_MAGIC_BYTES[0], pos)
-    b = data.find(_MAGIC_BYTES[1], pos)
-    if a < 0:
-        return b
-    if b < 0:
-        return a
-    return min(a, b)
+    """Offset of the next 0x55667788 or 0x55667789 at or after ``pos``, or -1 (one linear scan)."""
+    i = pos + 1
+    while True:
+        j = data.find(_MAGIC_TAIL, i)
+        if j < 0:
+            return -1
+        if data[j - 1] in (0x88, 0x89):
+            return j - 1
+        i = j + 1
 
 
 def _pack(st: struct.Struct, what: str, *values: object) -> bytes:

@@ -335,3 +335,12 @@ def test_sequence_reset_on_com_watchdog_and_explicit() -> None:
     s.reset()
     assert s.accept(1, False)
     assert s.resets == 2
+
+
+def test_stream_resync_ignores_partial_magic_lookalikes() -> None:
+    a = hand_packet(0, 1, [], magic=0x55667789)
+    b = hand_packet(0, 2, [])
+    blob = b"\x00\x77\x66\x55\x87\x77\x66\x55" + a + b"\x77\x66\x55" + b
+    items = list(nd.iter_navdata_stream(blob))
+    assert [i.sequence for i in items if isinstance(i, nd.Navdata)] == [1, 2]
+    assert [str(i).split(" garbage")[0] for i in items if isinstance(i, NavdataError)] == ["8", "3"]
