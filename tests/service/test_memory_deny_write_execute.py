@@ -1,7 +1,13 @@
-"""MemoryDenyWriteExecute=yes is safe for our stack: the probe runs it under systemd's own filter."""
+"""The unit's riskier sandboxing is safe for our native stack.
+
+MemoryDenyWriteExecute=yes: the probe runs numpy/OpenCV/PyAV under the same seccomp rules systemd 252
+loads. ProcSubset=pid + ProtectProc=invisible: the probe runs again with /proc mounted that way in a
+private mount and pid namespace (what systemd does for the service).
+"""
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -35,3 +41,23 @@ def test_probe_notices_a_library_that_needs_writable_executable_memory() -> None
     )
     assert proc.returncode != 0
     assert "PermissionError" in proc.stderr
+
+
+def test_native_stack_runs_with_only_process_entries_in_proc() -> None:
+    unshare = shutil.which("unshare")
+    assert unshare is not None, "unshare (util-linux) is required"
+    script = (
+        "mount -t proc -o subset=pid,hidepid=invisible proc /proc || exit 90; "
+        "test -e /proc/cpuinfo && exit 91; "
+        f'exec "{sys.executable}" "{PROBE}"'
+    )
+    proc = subprocess.run(
+        [unshare, "--mount", "--pid", "--fork", "--propagation", "private", "sh", "-c", script],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+        check=False,
+    )
+    assert proc.returncode == 0, f"exit {proc.returncode}: {proc.stdout}{proc.stderr}"
+    assert proc.stdout.splitlines()[-1] == "ALL OK"
