@@ -90,6 +90,8 @@ _SEQ_MAX = 2**31 - 1
 _INT32 = struct.Struct("<i")
 _FLOAT32 = struct.Struct("<f")
 _NAME_RE = re.compile(r"[A-Z][A-Z0-9_]*\Z")
+_INT_RE = re.compile(r"-?[0-9]+\Z")
+_LINE_SPLIT = re.compile(r"[\r\n]")
 
 
 def float_to_int(x: float) -> int:
@@ -133,7 +135,7 @@ class AtCommand:
         """``AT*NAME=seq,arg,...\\r`` with strings double-quoted."""
         parts = [str(seq)]
         for arg in self.args:
-            parts.append(f'"{arg}"' if isinstance(arg, str) else str(arg))
+            parts.append(f'"{arg}"' if isinstance(arg, str) else str(int(arg)))
         return f"AT*{self.name}={','.join(parts)}\r".encode("ascii")
 
 
@@ -236,7 +238,7 @@ def config_value(value: str | bool | int | float) -> str:
     if isinstance(value, bool):
         return "TRUE" if value else "FALSE"
     if isinstance(value, int):
-        return str(value)
+        return str(int(value))
     if isinstance(value, float):
         if not math.isfinite(value):
             raise CommandValueError(f"CONFIG value must be finite, got {value!r}")
@@ -379,10 +381,9 @@ class ParsedAt:
     def int_arg(self, index: int) -> int:
         """Argument ``index`` as a signed 32-bit int; ``AtParseError`` if missing or not an int."""
         text = self._arg(index)
-        try:
-            value = int(text, 10)
-        except ValueError:
-            raise AtParseError(f"AT*{self.name} argument {index} is not an integer", text) from None
+        if not _INT_RE.match(text):
+            raise AtParseError(f"AT*{self.name} argument {index} is not an integer", text)
+        value = int(text)
         if not -(2**31) <= value < 2**32:
             raise AtParseError(f"AT*{self.name} argument {index} does not fit 32 bits", text)
         return value
@@ -458,7 +459,7 @@ def parse_datagram(
     text = bytes(data).decode("latin-1")
     commands: list[ParsedAt] = []
     errors: list[AtParseError] = []
-    for line in re.split(r"[\r\n]", text):
+    for line in _LINE_SPLIT.split(text):
         raw = line.strip(" \t\x00")
         if not raw:
             continue

@@ -271,6 +271,15 @@ def test_parsed_arg_accessors_raise_typed_errors() -> None:
         parsed[0].int_arg(0)
     with pytest.raises(AtParseError):
         parsed[0].int_arg(5)
+    parsed, errors = at.parse_datagram(b"AT*PCMD=1,1_000,+5, 5,-7,0x10\r")
+    assert errors == []
+    for i in range(4):
+        if i != 3:
+            with pytest.raises(AtParseError):
+                parsed[0].int_arg(i)
+    assert parsed[0].int_arg(3) == -7
+    with pytest.raises(AtParseError):
+        parsed[0].int_arg(4)
 
 
 def test_float_as_int_matches_struct_for_random_values() -> None:

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from gesture_daemon.ardrone import at
 from gesture_daemon.ardrone.config_session import ConfigFailure, ConfigPhase, ConfigSession
@@ -175,3 +177,59 @@ def test_results_bounded() -> None:
         now += 0.02
     s.poll(now, False)
     assert s.done == ["a:k3", "a:k4", "a:k5"]
+
+
+# ------------------------------------------------------------------------- against a lossy drone
+
+
+class HandshakeDrone:
+    """The drone's side, as SDK 2.0 behaves: CONFIG sets bit 6, CTRL 5,0 clears it; links may lose datagrams."""
+
+    def __init__(self, losses: list[bool], stale_ack: bool) -> None:
+        self.ack = stale_ack
+        self.applied: list[str] = []
+        self.ids_before: list[bool] = []
+        self._losses = iter(losses)
+
+    def receive(self, cmds: list[at.AtCommand]) -> None:
+        if not cmds or next(self._losses, False):
+            return  # the whole datagram was lost
+        for i, c in enumerate(cmds):
+            if c.name == "CONFIG":
+                self.applied.append(str(c.args[0]))
+                self.ids_before.append(i > 0 and cmds[i - 1].name == "CONFIG_IDS")
+                self.ack = True
+            elif c.name == "CTRL" and c.args[0] == at.CTRL_ACK:
+                self.ack = False
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    st.lists(st.booleans(), min_size=1, max_size=8),
+    st.lists(st.booleans(), max_size=60),
+    st.booleans(),
+)
+def test_handshake_against_lossy_drone(scoped: list[bool], losses: list[bool], stale_ack: bool) -> None:
+    s = ConfigSession("11111111", "22222222", "33333333", ack_timeout_s=0.3, max_attempts=3)
+    keys = [f"video:k{i}" for i in range(len(scoped))]
+    for key, sc in zip(keys, scoped):
+        s.submit(key, 1, scoped=sc)
+    drone = HandshakeDrone(losses, stale_ack)
+    now, configs_in_flight = 0.0, 0
+    while now < 60.0 and not s.idle:
+        cmds = s.poll(now, drone.ack)
+        n_config = sum(c.name == "CONFIG" for c in cmds)
+        assert n_config <= 1
+        if n_config:
+            assert not drone.ack  # a CONFIG never goes out while bit 6 is set
+            configs_in_flight += 1
+        drone.receive(cmds)
+        now += 0.033
+    assert s.idle
+    done, failed = s.done, [f.key for f in s.failed]
+    assert sorted(done + failed) == sorted(keys)  # every key accounted for exactly once
+    assert set(done) <= set(drone.applied)  # done only when the drone really got it
+    for key, sc in zip(drone.applied, drone.ids_before):
+        assert sc == scoped[keys.index(key)]  # CONFIG_IDS right before exactly the scoped keys
+    if not any(losses):
+        assert done == keys and failed == []
