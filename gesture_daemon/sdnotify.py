@@ -91,7 +91,7 @@ class Notifier:
         raw = os.environ.get("NOTIFY_SOCKET") if address is None else address
         self._raw = raw or ""
         self._address = notify_address(raw)
-        self._log = logger if logger is not None else get_logger("sdnotify")
+        self._logger = logger
         self._sock: socket.socket | None = None
         self._failing = False
         self.sent = 0
@@ -100,6 +100,11 @@ class Notifier:
         """Datagrams that could not be sent."""
         if raw and self._address is None:
             self._log.warning("sdnotify_unsupported_address", notify_socket=raw)
+
+    @property
+    def _log(self) -> Any:
+        # Looked up at each use, so a logger set up (or re-set up on SIGHUP) after us is the one used.
+        return self._logger if self._logger is not None else get_logger("sdnotify")
 
     @property
     def enabled(self) -> bool:
@@ -200,12 +205,16 @@ class WatchdogPinger:
         self.interval_s = interval_s
         self._healthy = healthy
         self._sleep = sleep
-        self._log = logger if logger is not None else get_logger("sdnotify")
+        self._logger = logger
         self.pings = 0
         """Pings sent."""
         self.withheld = 0
         """Pings withheld because the daemon was not healthy."""
         self._withholding = False
+
+    @property
+    def _log(self) -> Any:
+        return self._logger if self._logger is not None else get_logger("sdnotify")
 
     @property
     def active(self) -> bool:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+import json
 import os
 import socket
 import tempfile
@@ -358,3 +359,23 @@ async def test_pinger_is_inactive_without_socket_or_period(
     assert calls == [] and path_receiver.drain() == []
     with pytest.raises(ValueError):
         WatchdogPinger(Notifier(""), lambda: True, interval_s=0.0)
+
+
+def test_logs_follow_logging_set_up_after_the_notifier(tmp_path: Path) -> None:
+    # The daemon may build its Notifier before configure_logging (and reconfigure on SIGHUP).
+    from gesture_daemon.logs import configure_logging
+
+    folder = tmp_path if len(str(tmp_path)) < 90 else Path(tempfile.mkdtemp(prefix="sdn"))
+    n = Notifier(str(folder / "absent.sock"))
+    saved = structlog.get_config()
+    try:
+        with open(tmp_path / "log.jsonl", "w+", encoding="utf-8") as f:
+            configure_logging(level="info", fmt="json", stream=f)
+            assert not n.ready()
+            f.flush()
+            f.seek(0)
+            record = json.loads(f.read().splitlines()[-1])
+    finally:
+        structlog.configure(**saved)
+    assert record["event"] == "sdnotify_send_failed"
+    assert record["component"] == "sdnotify" and record["level"] == "warning"
