@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import asyncio
 import socket
+from collections.abc import Awaitable, Callable
 from dataclasses import dataclass, field
 from types import TracebackType
 
@@ -259,3 +260,51 @@ class FakeDrone:
                     self.model.altitude_mm = 800
             if self.talking:
                 self.send_navdata()
+
+
+Script = Callable[[int, asyncio.StreamWriter], Awaitable[None]]
+
+
+class VideoServer:
+    """A TCP server on 127.0.0.1 (free port); connection number k (from 0) runs ``script(k, writer)``.
+
+    When the script returns the connection is closed (the drone dropping the stream).
+    """
+
+    def __init__(self, script: Script) -> None:
+        self.script = script
+        self.port = 0
+        self.connections = 0
+        self._server: asyncio.Server | None = None
+        self._handlers: set[asyncio.Task[None]] = set()
+
+    async def __aenter__(self) -> VideoServer:
+        self._server = await asyncio.start_server(self._handle, "127.0.0.1", 0)
+        self.port = int(self._server.sockets[0].getsockname()[1])
+        return self
+
+    async def __aexit__(
+        self, et: type[BaseException] | None, e: BaseException | None, tb: TracebackType | None
+    ) -> None:
+        if self._server is not None:
+            self._server.close()
+        for task in list(self._handlers):
+            task.cancel()
+        await asyncio.gather(*self._handlers, return_exceptions=True)
+        if self._server is not None:
+            await self._server.wait_closed()
+
+    async def _handle(self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
+        k = self.connections
+        self.connections += 1
+        task = asyncio.current_task()
+        assert task is not None
+        self._handlers.add(task)
+        try:
+            await self.script(k, writer)
+            await writer.drain()
+        except ConnectionError:
+            pass
+        finally:
+            writer.close()
+            self._handlers.discard(task)
