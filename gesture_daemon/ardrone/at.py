@@ -19,6 +19,7 @@ malformed command received by the parser is an ``AtParseError`` reported in a li
 from __future__ import annotations
 
 import math
+import numbers
 import re
 import struct
 from collections.abc import Iterable, Sequence
@@ -147,27 +148,28 @@ def _check_quotable(text: str, what: str) -> None:
             raise CommandValueError(f"{what} {text!r} contains {bad!r}")
 
 
+def _real(value: float, name: str) -> float:
+    """``value`` as a finite Python float (numpy scalars accepted); ``CommandValueError`` naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise CommandValueError(f"{name} must be a number, got {value!r}")
+    f = float(value)
+    if not math.isfinite(f):
+        raise CommandValueError(f"{name} must be finite, got {value!r}")
+    return f
+
+
 def _unit(value: float, name: str) -> int:
     """Validate a PCMD-style float: finite, clamped to [-1, 1], encoded as float-as-int."""
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise CommandValueError(f"{name} must be a number, got {value!r}")
-    if not math.isfinite(value):
-        raise CommandValueError(f"{name} must be finite, got {value!r}")
-    return float_to_int(min(1.0, max(-1.0, float(value))))
-
-
-def _finite(value: float, name: str) -> int:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise CommandValueError(f"{name} must be a finite number, got {value!r}")
-    return float_to_int(float(value))
+    return float_to_int(min(1.0, max(-1.0, _real(value, name))))
 
 
 def _int(value: int, name: str, low: int = -(2**31), high: int = 2**31 - 1) -> int:
-    if isinstance(value, bool) or not isinstance(value, int):
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise CommandValueError(f"{name} must be an int, got {value!r}")
-    if not low <= value <= high:
-        raise CommandValueError(f"{name} must be in [{low}, {high}], got {value}")
-    return value
+    v = int(value)
+    if not low <= v <= high:
+        raise CommandValueError(f"{name} must be in [{low}, {high}], got {v}")
+    return v
 
 
 def ref(takeoff: bool, emergency: bool = False) -> AtCommand:
@@ -278,12 +280,11 @@ def ctrl(mode: int) -> AtCommand:
 
 def led(anim: int, freq_hz: float, duration_s: int) -> AtCommand:
     """``AT*LED=seq,anim,freq_as_int,duration_s`` (1.x-era; 2.0 clients may use ``leds:leds_anim``)."""
-    if not isinstance(freq_hz, int | float) or isinstance(freq_hz, bool) or not math.isfinite(freq_hz):
-        raise CommandValueError(f"freq_hz must be finite, got {freq_hz!r}")
-    if freq_hz < 0:
+    freq = _real(freq_hz, "freq_hz")
+    if freq < 0:
         raise CommandValueError(f"freq_hz must not be negative, got {freq_hz!r}")
     return AtCommand(
-        "LED", (_int(anim, "anim", 0, 255), _finite(freq_hz, "freq_hz"), _int(duration_s, "duration_s", 0))
+        "LED", (_int(anim, "anim", 0, 255), float_to_int(freq), _int(duration_s, "duration_s", 0))
     )
 
 

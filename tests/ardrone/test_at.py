@@ -5,6 +5,7 @@ from __future__ import annotations
 import itertools
 import math
 import struct
+from typing import Any
 
 import pytest
 
@@ -286,3 +287,18 @@ def test_float_as_int_matches_struct_for_random_values() -> None:
     for bits in (0x3F800000, 0xBF4CCCCD, 0x00000001, 0x7F7FFFFF):
         f = struct.unpack("<f", struct.pack("<I", bits))[0]
         assert at.float_to_int(f) & 0xFFFFFFFF == bits
+
+
+def test_numpy_scalars_accepted_and_bools_refused() -> None:
+    import numpy as np
+
+    f32: Any = np.float32
+    assert at.pcmd(f32(0.5), np.float64(-0.5), 0, 0) == at.pcmd(0.5, -0.5, 0, 0)
+    i64: Any = np.int64
+    assert at.led(i64(9), f32(2.0), i64(3)) == at.led(9, 2.0, 3)
+    with pytest.raises(CommandValueError, match="yaw"):
+        at.pcmd(0, 0, 0, f32("nan"))
+    with pytest.raises(CommandValueError, match="gaz"):
+        at.pcmd(0, 0, True, 0)
+    with pytest.raises(CommandValueError, match="roll"):
+        at.pcmd("0.5", 0, 0, 0)  # type: ignore[arg-type]
