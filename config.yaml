@@ -27,6 +27,10 @@ drone:
   video_reconnect_initial_s: 0.5
   # Cap of the video reconnect delay, in seconds. Default: 8.0.
   video_reconnect_max_s: 8.0
+  # A video stream silent this long is treated as dead and reconnected, in seconds. Default: 2.0.
+  video_read_timeout_s: 2.0
+  # Local UDP port navdata is received on (0 = any free port). Default: 0.
+  navdata_local_port: 0
   # Live video codec to request (`video:video_codec`). Default: h264_360p.
   video_codec: h264_360p
   # Multiconfig session id, 8 hex digits. Default: 4a1d0c3e.
@@ -135,6 +139,8 @@ control:
   standoff_distance_m: 1.2
   # Dead band around the stand-off distance, in metres. Default: 0.15.
   standoff_tolerance_m: 0.15
+  # Take-off not started this long after the command: give up (land bit), in s. Default: 5.0.
+  takeoff_timeout_s: 5.0
   # Gesture meanings per flight phase (`landed`, `flying`); longer holds override shorter. Default: see below.
   mapping:
     flying:

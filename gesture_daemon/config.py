@@ -79,6 +79,12 @@ class DroneConfig(_Model):
     video_reconnect_max_s: float = Field(
         8.0, gt=0, description="Cap of the video reconnect delay, in seconds."
     )
+    video_read_timeout_s: float = Field(
+        2.0, gt=0, description="A video stream silent this long is treated as dead and reconnected, in seconds."
+    )
+    navdata_local_port: int = Field(
+        0, ge=0, le=65535, description="Local UDP port navdata is received on (0 = any free port)."
+    )
     video_codec: Literal["h264_360p", "h264_720p"] = Field(
         "h264_360p", description="Live video codec to request (`video:video_codec`)."
     )

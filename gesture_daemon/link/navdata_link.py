@@ -183,10 +183,8 @@ class NavdataLink:
                 ack_timeout_s=drone.config_ack_timeout_s,
                 max_attempts=drone.config_retries + 1,
             ),
+            "local_port": drone.navdata_local_port,
         }
-        local_port = getattr(drone, "navdata_local_port", None)
-        if local_port is not None:
-            kwargs["local_port"] = local_port
         kwargs.update(overrides)
         return cls(drone.host, drone.navdata_port, **kwargs)
 

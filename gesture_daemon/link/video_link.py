@@ -120,10 +120,8 @@ class VideoLink:
         kwargs: dict[str, Any] = {
             "reconnect_initial_s": drone.video_reconnect_initial_s,
             "reconnect_max_s": max(drone.video_reconnect_max_s, drone.video_reconnect_initial_s),
+            "read_timeout_s": drone.video_read_timeout_s,
         }
-        read_timeout = getattr(drone, "video_read_timeout_s", None)
-        if read_timeout is not None:
-            kwargs["read_timeout_s"] = read_timeout
         kwargs.update(overrides)
         return cls(drone.host, drone.video_port, on_frame, **kwargs)
 
