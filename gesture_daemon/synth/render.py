@@ -1,0 +1,896 @@
+"""The scene renderer: one synthetic frame of the drone's front camera, with its ground truth.
+
+Owns: :class:`SceneSpec` (what to draw), :func:`render_scene` (draw it), the capsule/slab
+rasterizer with a depth buffer and analytic normals (shading, nails, creases, contact shadows),
+skin tones, the "other" subjects (hard-negative hand poses and non-hand distractors), and the camera
+pipeline (illumination, exposure, white balance, defocus, motion blur, sensor noise, tone curve and
+an H.264 intra-frame round trip through PyAV's libx264). Must not: write files, read clocks, or
+depend on the daemon.
+
+Determinism: every random draw comes from ``numpy.random.Generator(PCG64)`` streams spawned from
+``SceneSpec.seed``; geometry avoids BLAS; blurs run on ``uint8`` with OpenCV's bit-exact kernels or
+in plain numpy; the RGB↔YUV conversions around libx264 are integer numpy code and x264 runs on one
+thread with fixed options. The same spec gives the same bytes.
+
+Truth: ``RenderedScene.mask`` is the hand's own pixels (wrist crease upwards; forearm and sleeve are
+not hand) and ``box`` is the tight ``(x, y, w, h)`` around that mask, for the five gestures only.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import av
+import cv2
+import numpy as np
+
+from gesture_daemon.config import GESTURES
+from gesture_daemon.errors import UserInputError
+from gesture_daemon.synth import camera
+from gesture_daemon.synth.hand import (
+    OTHER_HAND_POSES,
+    Capsule,
+    HandGeometry,
+    Slab,
+    build_hand,
+    forearm,
+    jittered_pose,
+    random_shape,
+    rotation,
+)
+from gesture_daemon.synth.scene import (
+    BACKGROUNDS,
+    LIGHTINGS,
+    LightParams,
+    background,
+    draw_lighting,
+    illumination_map,
+)
+
+DISTRACTORS: tuple[str, ...] = ("face", "skin_object", "arm")
+OTHER_POSES: tuple[str, ...] = OTHER_HAND_POSES + DISTRACTORS
+"""Everything ``gesture="other"`` may draw: hard-negative hand poses, then non-hand distractors."""
+SCENE_GESTURES: tuple[str, ...] = (*GESTURES, "other", "none")
+NEAR_RANGE_M: tuple[float, float] = (0.3, camera.THREE_FEET_M)
+FAR_RANGE_M: tuple[float, float] = (camera.THREE_FEET_M, 2.5)
+
+
+class SceneSpecError(UserInputError, ValueError):
+    """A scene specification that cannot be rendered (unknown gesture, bad size, bad distance)."""
+
+
+def distance_band(distance_m: float) -> str:
+    """``near`` within 3 ft (0.9144 m) of the camera, ``far`` beyond."""
+    return "near" if distance_m <= camera.THREE_FEET_M else "far"
+
+
+@dataclass(frozen=True)
+class SceneSpec:
+    """What to render. Fields left ``None`` are drawn from ``seed``.
+
+    ``gesture`` is one of ``config.GESTURES``, ``"other"`` (a pose or distractor that is none of the
+    five; ``other`` names which, else one is drawn) or ``"none"`` (an empty scene).
+    ``size`` is ``(width, height)``. ``degrade=False`` skips blur, noise and compression (clean
+    images for mask tests); ``compress=False`` skips only the H.264 round trip.
+    """
+
+    gesture: str
+    lighting: str = "well_lit"
+    background: str = "clear"
+    distance_m: float = 1.0
+    seed: int = 0
+    size: tuple[int, int] = (640, 360)
+    other: str | None = None
+    rotation_deg: float | None = None
+    hand_scale: float | None = None
+    degrade: bool = True
+    compress: bool = True
+    diagonal_fov_deg: float = camera.DEFAULT_DIAGONAL_FOV_DEG
+    hand_height_m: float = camera.DEFAULT_HAND_HEIGHT_M
+
+    def validate(self) -> None:
+        """Raise :class:`SceneSpecError` naming the first bad field."""
+        if self.gesture not in SCENE_GESTURES:
+            raise SceneSpecError(
+                f"unknown gesture {self.gesture!r}; expected one of {', '.join(SCENE_GESTURES)}"
+            )
+        if self.lighting not in LIGHTINGS:
+            raise SceneSpecError(
+                f"unknown lighting {self.lighting!r}; expected one of {', '.join(LIGHTINGS)}"
+            )
+        if self.background not in BACKGROUNDS:
+            raise SceneSpecError(
+                f"unknown background {self.background!r}; expected one of {', '.join(BACKGROUNDS)}"
+            )
+        if self.other is not None and self.other not in OTHER_POSES:
+            raise SceneSpecError(
+                f"unknown other pose {self.other!r}; expected one of {', '.join(OTHER_POSES)}"
+            )
+        w, h = self.size
+        if not (32 <= w <= 4096 and 32 <= h <= 4096) or w % 2 or h % 2:
+            raise SceneSpecError(f"size must be even and within 32..4096 pixels, got {w}x{h}")
+        if not (0.1 <= self.distance_m <= 20.0) or not math.isfinite(self.distance_m):
+            raise SceneSpecError(f"distance must be within 0.1..20 m, got {self.distance_m}")
+        if self.seed < 0:
+            raise SceneSpecError(f"seed must not be negative, got {self.seed}")
+
+
+@dataclass(frozen=True)
+class SceneTruth:
+    """Everything known about a rendered image (one manifest row)."""
+
+    gesture: str
+    pose: str | None
+    """What was drawn: the gesture's name, an ``OTHER_POSES`` name, or None for an empty scene."""
+    handedness: str | None
+    box: tuple[int, int, int, int] | None
+    """Tight box of the hand mask for the five gestures; None for negatives."""
+    subject_box: tuple[int, int, int, int] | None
+    """Tight box of whatever subject was drawn (also for "other"), clipped to the frame."""
+    distance_m: float
+    distance_band: str
+    lighting: str
+    background: str
+    seed: int
+    width: int
+    height: int
+    hand_height_px: float | None
+    """Upright hand height the camera model asks for at this distance (box height at zero tilt)."""
+    rotation_deg: float
+    hand_scale: float
+    skin_bgr: tuple[float, float, float]
+    exposure: float
+    gamma: float
+    noise_sigma: float
+    white_balance: tuple[float, float, float]
+    light_dir: tuple[float, float, float]
+    motion_blur_px: float
+    defocus_sigma_px: float
+    h264_crf: int | None
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain JSON-able dict."""
+        return asdict(self)
+
+
+@dataclass
+class RenderedScene:
+    """One rendered image: BGR uint8 (height, width, 3), the hand mask, the box and the truth."""
+
+    image: np.ndarray
+    mask: np.ndarray
+    box: tuple[int, int, int, int] | None
+    truth: SceneTruth
+
+
+# ---------------------------------------------------------------------------------------------
+# Colours
+
+_SKIN_RGB = np.array(
+    [
+        (243, 216, 199),
+        (226, 188, 163),
+        (205, 156, 124),
+        (182, 133, 97),
+        (150, 101, 70),
+        (112, 72, 49),
+        (78, 52, 37),
+    ],
+    dtype=np.float64,
+)
+
+
+@dataclass(frozen=True)
+class Palette:
+    """Albedos (B, G, R in 0..1) of one subject."""
+
+    skin: tuple[float, float, float]
+    palm: tuple[float, float, float]
+    nail: tuple[float, float, float]
+    sleeve: tuple[float, float, float]
+
+
+def _c3(v: Any) -> tuple[float, float, float]:
+    return float(v[0]), float(v[1]), float(v[2])
+
+
+def _bgr(rgb: np.ndarray) -> tuple[float, float, float]:
+    c = np.clip(rgb / 255.0, 0.0, 1.0)
+    return float(c[2]), float(c[1]), float(c[0])
+
+
+def skin_palette(rng: np.random.Generator) -> Palette:
+    """A skin tone over a broad range (very light to very dark), with palm, nail and sleeve colours."""
+    t = float(rng.uniform(0.0, 1.0)) * (len(_SKIN_RGB) - 1)
+    i = min(int(t), len(_SKIN_RGB) - 2)
+    f = t - i
+    rgb = _SKIN_RGB[i] * (1 - f) + _SKIN_RGB[i + 1] * f
+    redness = float(rng.uniform(-0.06, 0.06))
+    rgb = rgb * np.array([1.0 + redness, 1.0, 1.0 - redness]) * float(rng.uniform(0.93, 1.05))
+    darkness = t / (len(_SKIN_RGB) - 1)
+    palm = rgb * (1 - (0.15 + 0.4 * darkness)) + np.array([232.0, 185.0, 165.0]) * (0.15 + 0.4 * darkness)
+    nail = rgb * 0.45 + np.array([238.0, 212.0, 203.0]) * 0.55
+    hsv = np.array(
+        [[[int(rng.integers(0, 180)), int(rng.integers(30, 230)), int(rng.integers(30, 230))]]], np.uint8
+    )
+    sleeve = cv2.cvtColor(hsv, cv2.COLOR_HSV2RGB)[0, 0].astype(np.float64)
+    return Palette(_bgr(rgb), _bgr(palm), _bgr(nail), _bgr(sleeve))
+
+
+# ---------------------------------------------------------------------------------------------
+# Rasterizer
+
+
+def _box_blur(img: np.ndarray, r: int) -> np.ndarray:
+    """Mean over a (2r+1)² window via cumulative sums (plain numpy: identical on every CPU)."""
+    if r <= 0:
+        return img
+    pad = np.pad(img, r, mode="edge")
+    c = np.cumsum(pad, axis=0)
+    c = np.concatenate([np.zeros((1, c.shape[1])), c], axis=0)
+    v = (c[2 * r + 1 :] - c[: -2 * r - 1]) / (2 * r + 1)
+    c = np.cumsum(v, axis=1)
+    c = np.concatenate([np.zeros((c.shape[0], 1)), c], axis=1)
+    return (c[:, 2 * r + 1 :] - c[:, : -2 * r - 1]) / (2 * r + 1)
+
+
+class _Raster:
+    """A supersampled region of the image with a depth buffer, normals, albedo and a hand flag."""
+
+    def __init__(self, x0: int, y0: int, w: int, h: int, ss: int, unit_px: float) -> None:
+        self.x0, self.y0, self.w, self.h, self.ss = x0, y0, w, h, ss
+        self.unit = unit_px
+        self.z = np.full((h * ss, w * ss), -np.inf)
+        self.n = np.zeros((h * ss, w * ss, 3))
+        self.alb = np.zeros((h * ss, w * ss, 3))
+        self.hand = np.zeros((h * ss, w * ss), dtype=bool)
+
+    def _grid(
+        self, xmin: float, ymin: float, xmax: float, ymax: float
+    ) -> tuple[tuple[slice, slice], np.ndarray, np.ndarray] | None:
+        ss = self.ss
+        j0 = max(0, math.floor((xmin - self.x0) * ss))
+        j1 = min(self.w * ss, math.ceil((xmax - self.x0) * ss) + 1)
+        i0 = max(0, math.floor((ymin - self.y0) * ss))
+        i1 = min(self.h * ss, math.ceil((ymax - self.y0) * ss) + 1)
+        if j1 <= j0 or i1 <= i0:
+            return None
+        xs = self.x0 + (np.arange(j0, j1) + 0.5) / ss
+        ys = self.y0 + (np.arange(i0, i1) + 0.5) / ss
+        px, py = np.meshgrid(xs, ys)
+        return (slice(i0, i1), slice(j0, j1)), px, py
+
+    def _write(
+        self,
+        sl: tuple[slice, slice],
+        win: np.ndarray,
+        z: np.ndarray,
+        n: np.ndarray,
+        alb: np.ndarray,
+        hand: bool,
+    ) -> None:
+        zs = self.z[sl]
+        zs[win] = z[win]
+        self.n[sl][win] = n[win]
+        self.alb[sl][win] = alb[win]
+        self.hand[sl][win] = hand
+
+    def capsule(self, c: Capsule, pal: Palette) -> None:
+        ax, ay, az = (float(v) for v in c.a)
+        bx, by, bz = (float(v) for v in c.b)
+        r = max(c.ra, c.rb)
+        g = self._grid(min(ax, bx) - r - 1, min(ay, by) - r - 1, max(ax, bx) + r + 1, max(ay, by) + r + 1)
+        if g is None:
+            return
+        sl, px, py = g
+        vx, vy = bx - ax, by - ay
+        l2 = vx * vx + vy * vy
+        traw = ((px - ax) * vx + (py - ay) * vy) / l2 if l2 > 1e-9 else np.zeros_like(px)
+        t = np.clip(traw, 0.0, 1.0)
+        dx = px - (ax + t * vx)
+        dy = py - (ay + t * vy)
+        rr = c.ra + t * (c.rb - c.ra)
+        d2 = dx * dx + dy * dy
+        inside = d2 < rr * rr
+        if not c.cap_a:
+            inside &= traw >= 0.0
+        hh = np.sqrt(np.maximum(rr * rr - d2, 0.0))
+        z = np.where(inside, az + t * (bz - az) + hh, -np.inf)
+        nx, ny, nz = dx / rr, dy / rr, hh / rr
+        # end spheres: they win where a segment points at (or away from) the camera
+        ends = [(bx, by, bz, c.rb)] + ([(ax, ay, az, c.ra)] if c.cap_a else [])
+        for ex, ey, ez, er in ends:
+            ddx, ddy = px - ex, py - ey
+            e2 = ddx * ddx + ddy * ddy
+            ein = e2 < er * er
+            eh = np.sqrt(np.maximum(er * er - e2, 0.0))
+            ez_ = np.where(ein, ez + eh, -np.inf)
+            better = ez_ > z
+            if better.any():
+                z = np.where(better, ez_, z)
+                nx = np.where(better, ddx / er, nx)
+                ny = np.where(better, ddy / er, ny)
+                nz = np.where(better, eh / er, nz)
+        win = np.isfinite(z) & (z > self.z[sl])
+        if not win.any():
+            return
+        n = np.stack([nx, ny, nz], axis=-1)
+        alb = np.empty((*px.shape, 3))
+        if c.color is not None:
+            alb[:] = c.color
+        elif c.material == "sleeve":
+            alb[:] = pal.sleeve
+            # a little weave so sleeves are not flat plastic
+            alb *= (1.0 + 0.04 * np.sin(px * 2.1) * np.sin(py * 1.7))[..., None]
+        else:
+            d = c.dorsal
+            dl = math.sqrt(float(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])) or 1.0
+            nd = (nx * d[0] + ny * d[1] + nz * d[2]) / dl
+            w = np.clip(0.5 - 0.9 * nd, 0.0, 1.0)[..., None]
+            alb[:] = np.array(pal.skin) * (1.0 - w) + np.array(pal.palm) * w
+            seg_len = math.sqrt(l2)
+            if c.nail:
+                nail = (t > 0.32) & (nd > 0.42)
+                rim = nail & ((nd < 0.52) | (t < 0.4))
+                alb[nail] = pal.nail
+                alb[rim] = np.array(pal.skin) * 0.8
+                tip = nail & (t > 0.93)
+                alb[tip] = np.array(pal.nail) * 1.08
+            if c.crease:
+                cw = max(0.6, 0.010 * self.unit)
+                near = (t * seg_len < cw) & (traw >= -0.05)
+                alb[near & (nd < -0.15)] *= 0.74
+                alb[near & (nd > 0.3)] *= 0.9
+        self._write(sl, win, z, n, alb, c.hand)
+
+    def slab(self, s: Slab, pal: Palette) -> None:
+        nrm = s.normal / max(1e-9, math.sqrt(float(s.normal[0] ** 2 + s.normal[1] ** 2 + s.normal[2] ** 2)))
+        half = nrm * (s.thickness / 2.0)
+        pts2 = np.vstack([(s.points + half)[:, :2], (s.points - half)[:, :2]])
+        hull = cv2.convexHull(pts2.astype(np.float32)).reshape(-1, 2).astype(np.float64)
+        g = self._grid(hull[:, 0].min() - 1, hull[:, 1].min() - 1, hull[:, 0].max() + 1, hull[:, 1].max() + 1)
+        if g is None:
+            return
+        sl, px, py = g
+        ss = self.ss
+        j0, i0 = sl[1].start, sl[0].start
+        local = (hull - np.array([self.x0, self.y0])) * ss - 0.5 - np.array([j0, i0])
+        mask = np.zeros(px.shape, dtype=np.uint8)
+        cv2.fillPoly(mask, [np.round(local * 16).astype(np.int32)], 1, lineType=cv2.LINE_8, shift=4)
+        if not mask.any():
+            return
+        dt = cv2.distanceTransform(mask, cv2.DIST_L2, 5).astype(np.float64) / ss
+        keep = mask.astype(bool)
+        cn = s.cut_normal
+        cnl = math.hypot(float(cn[0]), float(cn[1]))
+        if cnl > 0.05:
+            keep &= (px - s.cut_origin[0]) * cn[0] + (py - s.cut_origin[1]) * cn[1] >= 0.0
+        rr = s.thickness / 2.0
+        u = np.clip(dt / max(rr, 1e-6), 0.0, 1.0)
+        hh = rr * np.sqrt(1.0 - (1.0 - u) ** 2)
+        palm_visible = nrm[2] >= 0.0
+        nv = nrm if palm_visible else -nrm
+        cx, cy, cz = (float(v) for v in s.points.mean(axis=0))
+        nzc = max(float(nv[2]), 0.3)
+        zplane = cz - (nv[0] * (px - cx) + nv[1] * (py - cy)) / nzc
+        z = np.where(keep, zplane + hh, -np.inf)
+        win = keep & (z > self.z[sl])
+        if not win.any():
+            return
+        gy, gx = np.gradient(hh)
+        n = np.stack([nv[0] - gx * ss, nv[1] - gy * ss, np.full_like(hh, max(float(nv[2]), 0.05))], axis=-1)
+        n /= np.sqrt((n * n).sum(axis=-1, keepdims=True))
+        alb = np.empty((*px.shape, 3))
+        if s.color is not None:
+            alb[:] = s.color
+        else:
+            alb[:] = pal.palm if palm_visible else pal.skin
+            if s.lines:
+                lines = np.zeros(px.shape, dtype=np.uint8)
+                th = max(1, round(0.011 * self.unit * ss))
+                for ln in s.lines:
+                    pts = (ln[:, :2] - np.array([self.x0, self.y0])) * ss - 0.5 - np.array([j0, i0])
+                    cv2.polylines(
+                        lines, [np.round(pts * 16).astype(np.int32)], False, 255, th, cv2.LINE_AA, 4
+                    )
+                if palm_visible:
+                    alb *= (1.0 - 0.2 * lines.astype(np.float64) / 255.0)[..., None]
+                else:  # tendons and veins show faintly on the back of the hand
+                    alb *= (1.0 - 0.04 * lines.astype(np.float64) / 255.0)[..., None]
+        self._write(sl, win, z, n, alb, s.hand)
+
+    def shade(self, light: LightParams) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Shade and downsample: premultiplied colour (h, w, 3), coverage (h, w), hand coverage (h, w)."""
+        cov = np.isfinite(self.z)
+        if not cov.any():
+            zero = np.zeros((self.h, self.w))
+            return np.zeros((self.h, self.w, 3)), zero, zero
+        lx, ly, lz = light.light_dir
+        n = self.n
+        lam = np.clip(n[..., 0] * lx + n[..., 1] * ly + n[..., 2] * lz, 0.0, 1.0)
+        hx, hy, hz = lx, ly, lz + 1.0
+        hl = math.sqrt(hx * hx + hy * hy + hz * hz)
+        nh = np.clip((n[..., 0] * hx + n[..., 1] * hy + n[..., 2] * hz) / hl, 0.0, 1.0)
+        zmin = float(self.z[cov].min())
+        zf = np.where(cov, self.z, zmin - 0.05 * self.unit)
+        rad = max(1, round(0.035 * self.unit * self.ss))
+        zb = _box_blur(_box_blur(zf, rad), rad)
+        ao = np.clip((zb - zf) / max(0.03 * self.unit, 0.5), 0.0, 1.0)
+        shade = light.ambient + light.diffuse * lam
+        col = self.alb * (shade * (1.0 - 0.55 * ao))[..., None]
+        # subsurface: skin in shadow turns warmer instead of grey
+        col += self.alb * ((1.0 - lam) * 0.1)[..., None] * np.array([0.5, 0.8, 1.35])
+        col += (0.05 * nh**28)[..., None]
+        col *= cov[..., None]
+        ss = self.ss
+        h, w = self.h, self.w
+
+        def down(a: np.ndarray) -> np.ndarray:
+            if ss == 1:
+                return a
+            shp = (h, ss, w, ss, *a.shape[2:])
+            return a.reshape(shp).mean(axis=(1, 3))
+
+        return down(col), down(cov.astype(np.float64)), down((cov & self.hand).astype(np.float64))
+
+
+def _to_screen(geom: HandGeometry, unit_px: float, cx: float, cy: float) -> HandGeometry:
+    """Hand-frame geometry (y up, L units) to image pixels (y down), wrist at ``(cx, cy)``."""
+    flip = np.diag([unit_px, -unit_px, unit_px])
+    g = geom.transformed(flip, np.array([cx, cy, 0.0]))
+    for c in g.capsules:
+        c.ra *= unit_px
+        c.rb *= unit_px
+    for s in g.slabs:
+        s.thickness *= unit_px
+    return g
+
+
+@dataclass
+class _Subject:
+    geom: HandGeometry
+    unit_px: float
+    palette: Palette
+    decals: list[tuple[str, tuple[float, ...]]] = field(default_factory=list)
+
+
+def _bounds(geom: HandGeometry, hand_only: bool) -> tuple[float, float, float, float] | None:
+    xs: list[float] = []
+    ys: list[float] = []
+    for c in geom.capsules:
+        if hand_only and not c.hand:
+            continue
+        for p, r in ((c.a, c.ra), (c.b, c.rb)):
+            xs += [float(p[0] - r), float(p[0] + r)]
+            ys += [float(p[1] - r), float(p[1] + r)]
+    for s in geom.slabs:
+        if hand_only and not s.hand:
+            continue
+        half = s.normal * (s.thickness / 2.0)
+        for pts in (s.points + half, s.points - half):
+            xs += [float(v) for v in pts[:, 0]]
+            ys += [float(v) for v in pts[:, 1]]
+    if not xs:
+        return None
+    return min(xs), min(ys), max(xs), max(ys)
+
+
+def _rasterize(
+    subject: _Subject, width: int, height: int, light: LightParams
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple[int, int]] | None:
+    b = _bounds(subject.geom, hand_only=False)
+    if b is None:
+        return None
+    x0 = max(0, math.floor(b[0]) - 1)
+    y0 = max(0, math.floor(b[1]) - 1)
+    x1 = min(width, math.ceil(b[2]) + 2)
+    y1 = min(height, math.ceil(b[3]) + 2)
+    if x1 <= x0 or y1 <= y0:
+        return None
+    hand_b = _bounds(subject.geom, hand_only=True)
+    size = (hand_b[3] - hand_b[1]) if hand_b else (b[3] - b[1])
+    ss = 3 if size < 60 else 2 if size < 170 else 1
+    r = _Raster(x0, y0, x1 - x0, y1 - y0, ss, subject.unit_px)
+    for s in subject.geom.slabs:
+        r.slab(s, subject.palette)
+    for c in subject.geom.capsules:
+        r.capsule(c, subject.palette)
+    col, cov, hand = r.shade(light)
+    return col, cov, hand, (x0, y0)
+
+
+# ---------------------------------------------------------------------------------------------
+# Subjects
+
+
+def _place(
+    bounds: tuple[float, float, float, float], width: int, height: int, rng: np.random.Generator
+) -> tuple[float, float]:
+    """Offset that puts a box of these bounds (relative to the origin) fully inside the frame."""
+    bw, bh = bounds[2] - bounds[0], bounds[3] - bounds[1]
+    m = 3.0
+    left = float(rng.uniform(m, width - bw - m)) if width - bw - 2 * m > 0 else (width - bw) / 2.0
+    top = float(rng.uniform(m, height - bh - m)) if height - bh - 2 * m > 0 else (height - bh) / 2.0
+    return left - bounds[0], top - bounds[1]
+
+
+def _hand_subject(
+    pose_name: str,
+    spec: SceneSpec,
+    rng: np.random.Generator,
+    palette: Palette,
+    roll_deg: float,
+    scale: float,
+) -> tuple[_Subject, float]:
+    w, h = spec.size
+    pose = jittered_pose(pose_name, rng)
+    shape = random_shape(rng)
+    sleeve_start = float(rng.uniform(0.35, 1.2))
+    geom = build_hand(pose, shape, sleeve_start)
+    _x0, y0, _x1, y1 = geom.hand_extent()
+    target = camera.hand_height_px(spec.distance_m, spec.hand_height_m * scale, w, h, spec.diagonal_fov_deg)
+    unit = target / (y1 - y0)
+    geom = geom.transformed(rotation(roll_deg))
+    placed = _to_screen(geom, unit, 0.0, 0.0)
+    hb = _bounds(placed, hand_only=True)
+    assert hb is not None
+    dx, dy = _place(hb, w, h, rng)
+    return _Subject(_to_screen(geom, unit, dx, dy), unit, palette), target
+
+
+def _face_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -> _Subject:
+    w, h = spec.size
+    fpx = camera.focal_px(w, h, spec.diagonal_fov_deg) * 0.23 * float(rng.uniform(0.9, 1.1)) / spec.distance_m
+    hair = _c3(np.clip(rng.uniform(0.02, 0.35) * np.array(rng.uniform(0.6, 1.0, 3)), 0, 1))
+    shirt = palette.sleeve
+    caps = [
+        Capsule(
+            np.array([0.0, -0.2, 0.0]),
+            np.array([0.0, 0.12, 0.0]),
+            0.36,
+            0.29,
+            hand=False,
+            dorsal=np.array([0.0, 0.0, 1.0]),
+        ),
+        Capsule(
+            np.array([0.0, -0.26, -0.12]), np.array([0.0, -0.02, -0.16]), 0.41, 0.38, hand=False, color=hair
+        ),
+        Capsule(
+            np.array([0.0, 0.3, -0.05]),
+            np.array([0.0, 0.65, -0.05]),
+            0.2,
+            0.22,
+            hand=False,
+            dorsal=np.array([0.0, 0.0, 1.0]),
+        ),
+        Capsule(
+            np.array([-0.55, 0.95, -0.2]), np.array([0.55, 0.95, -0.2]), 0.4, 0.4, hand=False, color=shirt
+        ),
+    ]
+    geom = HandGeometry(caps, [])
+    # head frame is already y-down; scale to pixels
+    g = geom.transformed(np.diag([fpx, fpx, fpx]))
+    for c in g.capsules:
+        c.ra *= fpx
+        c.rb *= fpx
+    b = _bounds(g, hand_only=False)
+    assert b is not None
+    head_b = (b[0], -0.7 * fpx, b[2], 0.5 * fpx)
+    dx, dy = _place(head_b, w, h, rng)
+    g = g.transformed(np.eye(3), np.array([dx, dy, 0.0]))
+    eye = tuple(float(c) * 0.25 for c in palette.skin)
+    decals: list[tuple[str, tuple[float, ...]]] = []
+    for sx in (-0.13, 0.13):
+        decals.append(("ellipse", (dx + sx * fpx, dy - 0.03 * fpx, 0.055 * fpx, 0.025 * fpx, *eye)))
+        decals.append(
+            (
+                "line",
+                (
+                    dx + sx * fpx - 0.07 * fpx,
+                    dy - 0.1 * fpx,
+                    dx + sx * fpx + 0.07 * fpx,
+                    dy - 0.11 * fpx,
+                    *eye,
+                ),
+            )
+        )
+    decals.append(("line", (dx - 0.08 * fpx, dy + 0.2 * fpx, dx + 0.08 * fpx, dy + 0.2 * fpx, *eye)))
+    decals.append(("line", (dx, dy + 0.0 * fpx, dx - 0.02 * fpx, dy + 0.1 * fpx, *(v * 2.5 for v in eye))))
+    return _Subject(g, fpx, palette, decals)
+
+
+def _object_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -> _Subject:
+    w, h = spec.size
+    f = camera.focal_px(w, h, spec.diagonal_fov_deg)
+    size_m = float(rng.uniform(0.08, 0.25))
+    px = f * size_m / spec.distance_m
+    col = _c3(np.clip(np.array(palette.skin) * rng.uniform(0.85, 1.15, 3), 0, 1))
+    kind = int(rng.integers(0, 3))
+    caps: list[Capsule] = []
+    slabs: list[Slab] = []
+    if kind == 0:  # ball
+        caps.append(Capsule(np.zeros(3), np.zeros(3), 0.5, 0.5, hand=False, color=col))
+    elif kind == 1:  # bottle / roll
+        ang = float(rng.uniform(-0.6, 0.6))
+        d = np.array([math.sin(ang), math.cos(ang), 0.0]) * 0.5
+        caps.append(Capsule(-d, d, 0.2, 0.2 * float(rng.uniform(0.7, 1.1)), hand=False, color=col))
+    else:  # box
+        bw, bh = float(rng.uniform(0.5, 1.0)), float(rng.uniform(0.5, 1.0))
+        pts = np.array(
+            [(-bw / 2, -bh / 2, 0.0), (bw / 2, -bh / 2, 0.0), (bw / 2, bh / 2, 0.0), (-bw / 2, bh / 2, 0.0)]
+        )
+        rot = rotation(float(rng.uniform(-30, 30)), float(rng.uniform(-30, 30)), float(rng.uniform(-20, 20)))
+        sl = Slab(pts, np.array([0.0, 0.0, 1.0]), 0.35, np.zeros(3), np.zeros(3), hand=False, color=col)
+        slabs.append(HandGeometry([], [sl]).transformed(rot).slabs[0])
+    g = HandGeometry(caps, slabs).transformed(np.diag([px, px, px]))
+    for c in g.capsules:
+        c.ra *= px
+        c.rb *= px
+    for s in g.slabs:
+        s.thickness *= px
+    b = _bounds(g, hand_only=False)
+    assert b is not None
+    dx, dy = _place(b, w, h, rng)
+    return _Subject(g.transformed(np.eye(3), np.array([dx, dy, 0.0])), px, palette)
+
+
+def _arm_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -> _Subject:
+    """A forearm and sleeve crossing the frame with the hand outside it."""
+    w, h = spec.size
+    shape = random_shape(rng)
+    unit = camera.hand_height_px(spec.distance_m, spec.hand_height_m, w, h, spec.diagonal_fov_deg) / 0.9
+    caps = forearm(shape, 0.0, float(rng.uniform(0.3, 1.0)))
+    ang = float(rng.uniform(-60.0, 60.0))  # forearm direction from the wrist, 0 = straight down
+    geom = HandGeometry(caps, []).transformed(rotation(ang))
+    # wrist just outside the top (or a side) edge; the arm comes into the frame from there
+    side = int(rng.integers(0, 3))
+    if side == 0:
+        cx, cy = float(rng.uniform(0.15, 0.85)) * w, -0.15 * unit
+    elif side == 1:
+        cx, cy = -0.15 * unit, float(rng.uniform(0.1, 0.6)) * h
+        geom = geom.transformed(rotation(90.0))
+    else:
+        cx, cy = w + 0.15 * unit, float(rng.uniform(0.1, 0.6)) * h
+        geom = geom.transformed(rotation(-90.0))
+    return _Subject(_to_screen(geom, unit, cx, cy), unit, palette)
+
+
+# ---------------------------------------------------------------------------------------------
+# Camera pipeline
+
+
+def _rgb_to_yuv420(img: np.ndarray) -> np.ndarray:
+    """BGR uint8 → planar I420 (BT.601 limited range), integer arithmetic."""
+    b = img[..., 0].astype(np.int32)
+    g = img[..., 1].astype(np.int32)
+    r = img[..., 2].astype(np.int32)
+    y = ((66 * r + 129 * g + 25 * b + 128) >> 8) + 16
+    u = ((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128
+    v = ((112 * r - 94 * g - 18 * b + 128) >> 8) + 128
+    h, w = y.shape
+    u2 = (u[0::2, 0::2] + u[1::2, 0::2] + u[0::2, 1::2] + u[1::2, 1::2] + 2) >> 2
+    v2 = (v[0::2, 0::2] + v[1::2, 0::2] + v[0::2, 1::2] + v[1::2, 1::2] + 2) >> 2
+    out = np.empty((h * 3 // 2, w), dtype=np.uint8)
+    out[:h] = np.clip(y, 0, 255)
+    out[h : h + h // 4] = np.clip(u2, 0, 255).reshape(h // 4, w)
+    out[h + h // 4 :] = np.clip(v2, 0, 255).reshape(h // 4, w)
+    return out
+
+
+def _yuv420_to_rgb(yuv: np.ndarray, w: int, h: int) -> np.ndarray:
+    y = yuv[:h].astype(np.int32) - 16
+    u = yuv[h : h + h // 4].reshape(h // 2, w // 2).astype(np.int32) - 128
+    v = yuv[h + h // 4 : h + h // 2].reshape(h // 2, w // 2).astype(np.int32) - 128
+    u = np.repeat(np.repeat(u, 2, axis=0), 2, axis=1)
+    v = np.repeat(np.repeat(v, 2, axis=0), 2, axis=1)
+    c = 298 * y + 128
+    r = (c + 409 * v) >> 8
+    g = (c - 100 * u - 208 * v) >> 8
+    b = (c + 516 * u) >> 8
+    return np.clip(np.stack([b, g, r], axis=-1), 0, 255).astype(np.uint8)
+
+
+def h264_roundtrip(img: np.ndarray, crf: int) -> np.ndarray:
+    """Encode ``img`` (BGR uint8, even size) as one H.264 IDR frame with libx264 and decode it again.
+
+    One thread and fixed options make the result deterministic; this is the blocking and
+    ringing the drone's 360p stream puts on every frame.
+    """
+    h, w = img.shape[:2]
+    enc = av.CodecContext.create("libx264", "w")
+    enc.width = w
+    enc.height = h
+    enc.pix_fmt = "yuv420p"
+    enc.thread_count = 1
+    enc.options = {"crf": str(crf), "preset": "veryfast", "tune": "zerolatency", "threads": "1"}
+    frame = av.VideoFrame.from_ndarray(_rgb_to_yuv420(img), format="yuv420p")
+    packets = list(enc.encode(frame)) + list(enc.encode(None))
+    dec = av.CodecContext.create("h264", "r")
+    dec.thread_count = 1
+    out: list[Any] = []
+    for p in packets:
+        out += dec.decode(p)
+    out += dec.decode(None)
+    if not out:
+        return img
+    yuv = out[-1].to_ndarray(format="yuv420p")
+    return _yuv420_to_rgb(np.ascontiguousarray(yuv), w, h)
+
+
+def _motion_blur(img: np.ndarray, length: float, angle: float) -> np.ndarray:
+    """Average of shifted copies along a line (integer shifts, uint16 sums: exact everywhere)."""
+    n = max(1, round(length))
+    if n <= 1:
+        return img
+    h, w = img.shape[:2]
+    pad = n + 1
+    big = np.pad(img, ((pad, pad), (pad, pad), (0, 0)), mode="edge").astype(np.uint16)
+    acc = np.zeros(img.shape, dtype=np.uint16)
+    for k in range(n):
+        s = k - (n - 1) / 2.0
+        ox = round(s * math.cos(angle))
+        oy = round(s * math.sin(angle))
+        acc += big[pad + oy : pad + oy + h, pad + ox : pad + ox + w]
+    return ((acc + n // 2) // n).astype(np.uint8)
+
+
+@dataclass(frozen=True)
+class _CamParams:
+    motion_px: float
+    motion_angle: float
+    defocus_sigma: float
+    crf: int
+
+
+def _camera(
+    linear: np.ndarray, light: LightParams, rng: np.random.Generator, spec: SceneSpec
+) -> tuple[np.ndarray, _CamParams]:
+    """Scene radiance (float, 0..1ish) → what the drone's decoder hands over (BGR uint8)."""
+    h, w = linear.shape[:2]
+    motion = float(rng.uniform(0.0, 6.0)) if rng.uniform() < 0.45 else 0.0
+    angle = float(rng.uniform(0.0, math.pi))
+    defocus = float(rng.uniform(0.0, 1.3)) if rng.uniform() < 0.5 else 0.0
+    crf = int(rng.integers(22, 33))
+    wb = np.array(light.white_balance, dtype=np.float32)
+    sig = linear.astype(np.float32) * illumination_map(w, h, light)[..., None]
+    sig = sig * np.float32(light.exposure) * wb
+    noise = rng.standard_normal((h, w, 3), dtype=np.float32)
+    chroma = rng.standard_normal((h // 2, w // 2, 1), dtype=np.float32)
+    if not spec.degrade:
+        out = np.clip(sig, 0.0, 1.0) ** np.float32(light.gamma)
+        return np.rint(out * 255.0).astype(np.uint8), _CamParams(0.0, 0.0, 0.0, 0)
+    # sensor noise: read noise plus shot noise, in the linear domain before the tone curve
+    sd = np.float32(light.noise_sigma / 255.0) * np.sqrt(np.float32(0.35) + np.clip(sig, 0.0, 1.0) * 0.65)
+    chroma_up = np.repeat(np.repeat(chroma, 2, axis=0), 2, axis=1)
+    sig = sig + sd * (noise * np.float32(0.8) + chroma_up * np.float32(0.45))
+    out = np.clip(sig, 0.0, 1.0) ** np.float32(light.gamma)
+    img = np.rint(out * 255.0).astype(np.uint8)
+    img = _motion_blur(img, motion, angle)
+    if defocus > 0.05:
+        img = cv2.GaussianBlur(img, (0, 0), defocus)  # 8-bit Gaussian blur is bit-exact in OpenCV 4
+    if spec.compress:
+        img = h264_roundtrip(img, crf)
+    else:
+        crf = 0
+    return img, _CamParams(motion, angle, defocus, crf)
+
+
+# ---------------------------------------------------------------------------------------------
+
+
+def _box_of(mask: np.ndarray) -> tuple[int, int, int, int] | None:
+    ys = np.flatnonzero(mask.any(axis=1))
+    if len(ys) == 0:
+        return None
+    xs = np.flatnonzero(mask.any(axis=0))
+    return int(xs[0]), int(ys[0]), int(xs[-1] - xs[0] + 1), int(ys[-1] - ys[0] + 1)
+
+
+def _draw_decals(img: np.ndarray, decals: list[tuple[str, tuple[float, ...]]], unit: float) -> None:
+    th = max(1, round(unit * 0.02))
+    for kind, p in decals:
+        if kind == "ellipse":
+            cx, cy, ax, ay, b, g, r = p
+            cv2.ellipse(
+                img,
+                (round(cx * 16), round(cy * 16)),
+                (max(16, round(ax * 16)), max(16, round(ay * 16))),
+                0,
+                0,
+                360,
+                (b, g, r),
+                -1,
+                cv2.LINE_AA,
+                4,
+            )
+        else:
+            x0, y0, x1, y1, b, g, r = p
+            cv2.line(
+                img,
+                (round(x0 * 16), round(y0 * 16)),
+                (round(x1 * 16), round(y1 * 16)),
+                (b, g, r),
+                th,
+                cv2.LINE_AA,
+                4,
+            )
+
+
+def render_scene(spec: SceneSpec) -> RenderedScene:
+    """Render ``spec``: image, hand mask, tight box (five gestures only) and full truth."""
+    spec.validate()
+    w, h = spec.size
+    seeds = np.random.SeedSequence(spec.seed).spawn(6)
+    rng_bg, rng_light, rng_subject, rng_pose, rng_cam, rng_other = (
+        np.random.Generator(np.random.PCG64(s)) for s in seeds
+    )
+    bg = background(spec.background, w, h, rng_bg)
+    light = draw_lighting(spec.lighting, rng_light)
+    palette = skin_palette(rng_subject)
+    roll = spec.rotation_deg if spec.rotation_deg is not None else float(rng_subject.uniform(-20.0, 20.0))
+    scale = spec.hand_scale if spec.hand_scale is not None else float(rng_subject.uniform(0.94, 1.06))
+    linear = bg.astype(np.float64) / 255.0
+    mask = np.zeros((h, w), dtype=bool)
+    subject_mask = np.zeros((h, w), dtype=bool)
+    pose_name: str | None = None
+    handedness: str | None = None
+    target: float | None = None
+    subject: _Subject | None = None
+    if spec.gesture in GESTURES:
+        pose_name = spec.gesture
+    elif spec.gesture == "other":
+        pose_name = spec.other or OTHER_POSES[int(rng_other.integers(0, len(OTHER_POSES)))]
+    if pose_name is not None:
+        if pose_name in DISTRACTORS:
+            if pose_name == "face":
+                subject = _face_subject(spec, rng_pose, palette)
+            elif pose_name == "skin_object":
+                subject = _object_subject(spec, rng_pose, palette)
+            else:
+                subject = _arm_subject(spec, rng_pose, palette)
+        else:
+            subject, target = _hand_subject(pose_name, spec, rng_pose, palette, roll, scale)
+            handedness = "left" if pose_name in ("go", "v_shape", "little_finger") else "right"
+    if subject is not None:
+        res = _rasterize(subject, w, h, light)
+        if res is not None:
+            col, cov, handcov, (x0, y0) = res
+            ph, pw = cov.shape
+            region = linear[y0 : y0 + ph, x0 : x0 + pw]
+            region *= (1.0 - cov)[..., None]
+            region += col
+            subject_mask[y0 : y0 + ph, x0 : x0 + pw] = cov >= 0.5
+            mask[y0 : y0 + ph, x0 : x0 + pw] = handcov >= 0.5
+        if subject.decals:
+            _draw_decals(linear, subject.decals, subject.unit_px)
+    img, cam = _camera(linear, light, rng_cam, spec)
+    box = _box_of(mask) if spec.gesture in GESTURES else None
+    truth = SceneTruth(
+        gesture=spec.gesture,
+        pose=pose_name,
+        handedness=handedness,
+        box=box,
+        subject_box=_box_of(subject_mask),
+        distance_m=spec.distance_m,
+        distance_band=distance_band(spec.distance_m),
+        lighting=spec.lighting,
+        background=spec.background,
+        seed=spec.seed,
+        width=w,
+        height=h,
+        hand_height_px=target,
+        rotation_deg=roll,
+        hand_scale=scale,
+        skin_bgr=palette.skin,
+        exposure=light.exposure,
+        gamma=light.gamma,
+        noise_sigma=light.noise_sigma,
+        white_balance=light.white_balance,
+        light_dir=light.light_dir,
+        motion_blur_px=cam.motion_px,
+        defocus_sigma_px=cam.defocus_sigma,
+        h264_crf=cam.crf or None,
+    )
+    return RenderedScene(image=img, mask=mask, box=box, truth=truth)
