@@ -498,7 +498,9 @@ def iter_navdata_stream(blob: bytes | bytearray | memoryview) -> Iterator[Navdat
     """Walk packets stored back to back (each ending with its checksum option).
 
     Yields each ``Navdata`` (including ones with ``checksum_ok=False``) or a ``NavdataError`` for
-    bytes that are not a packet, then resynchronises on the next magic (either header value).
+    bytes that are not a packet, then resynchronises on the next magic (either header value). After a
+    packet whose checksum failed, the walk rescans from just after its magic, so a packet cut short in
+    the file never swallows the good packet that follows it.
     """
     data = bytes(blob)
     pos, n = 0, len(data)
@@ -520,7 +522,16 @@ def iter_navdata_stream(blob: bytes | bytearray | memoryview) -> Iterator[Navdat
             pos = nxt
             continue
         yield packet
-        pos = end
+        if packet.checksum_ok:
+            pos = end
+        else:
+            # the walk may have run through the next packet's bytes: rescan rather than trust its end
+            nxt = _find_magic(data, pos + 1)
+            if nxt < 0:
+                if end < n:
+                    yield NavdataError(f"{n - end} trailing bytes at offset {end} without a navdata magic")
+                return
+            pos = nxt
 
 
 def _find_magic(data: bytes, pos: int) -> int:

@@ -210,3 +210,39 @@ def test_pcmd_any_float(roll: float, pitch: float, gaz: float, yaw: float) -> No
     for v, d in zip(values, decoded):
         assert -1.0 <= d <= 1.0
         assert math.isclose(d, min(1.0, max(-1.0, v)), rel_tol=1e-6, abs_tol=1e-38)
+
+
+_MAGICKY = st.lists(
+    st.sampled_from([b"\x88\x77\x66\x55", b"\x89\x77\x66\x55", b"\xff\xff\x08\x00", b"\x00", b"\x10"]),
+    max_size=12,
+).map(b"".join)
+
+
+@FAST
+@given(st.lists(st.tuples(_MAGICKY, st.integers(1, 50), st.integers(0, 400)), min_size=1, max_size=5))
+def test_stream_with_magic_laden_garbage_and_cuts(parts: list[tuple[bytes, int, int]]) -> None:
+    """Garbage made of magics and checksum tags, packets cut anywhere: only Navdata or NavdataError."""
+    blob = b"".join(g + valid_packet(seq)[: cut or None] for g, seq, cut in parts)
+    items = list(nd.iter_navdata_stream(blob))
+    assert all(isinstance(i, nd.Navdata | NavdataError) for i in items)
+    whole = [seq for _, seq, cut in parts if cut == 0]
+    got = [i.sequence for i in items if isinstance(i, nd.Navdata) and i.checksum_ok and i.demo == DEMO]
+    assert set(whole) <= set(got)
+
+
+_PAVEY = st.lists(st.sampled_from([b"PaVE", b"P", b"a", b"\x40\x00", b"\x44\x00", b"\x00"]), max_size=30).map(
+    b"".join
+)
+
+
+@FAST
+@given(st.lists(st.tuples(_PAVEY, st.binary(max_size=100)), min_size=1, max_size=5), st.integers(1, 64))
+def test_pave_with_signature_laden_garbage(parts: list[tuple[bytes, bytes]], cut: int) -> None:
+    blob = b"".join(g + pave.encode_pave(p, frame_number=1, timestamp_ms=0, frame_type=3) for g, p in parts)
+    parser = pave.PaveParser(max_buffer=1 << 16)
+    out = []
+    for i in range(0, len(blob), cut):
+        out.extend(parser.feed(blob[i : i + cut]))
+    for f in out:
+        assert len(f.payload) == f.header.payload_size
+    assert parser.buffered <= (1 << 16) + cut

@@ -344,3 +344,15 @@ def test_stream_resync_ignores_partial_magic_lookalikes() -> None:
     items = list(nd.iter_navdata_stream(blob))
     assert [i.sequence for i in items if isinstance(i, nd.Navdata)] == [1, 2]
     assert [str(i).split(" garbage")[0] for i in items if isinstance(i, NavdataError)] == ["8", "3"]
+
+
+def test_stream_cut_packet_does_not_swallow_the_next() -> None:
+    """A packet cut inside a big option whose size field then spans the next packet's checksum."""
+    nxt = hand_packet(0, 2, [(26, struct.pack("<I", 5))])
+    # option size chosen so the walk lands exactly on the next packet's checksum option
+    cut = struct.pack("<IIII", 0x55667788, 0, 1, 0) + struct.pack("<HH", 15, 4 + len(nxt) - 8)
+    blob = cut + nxt
+    items = list(nd.iter_navdata_stream(blob))
+    good = [i for i in items if isinstance(i, nd.Navdata) and i.checksum_ok]
+    assert [p.sequence for p in good] == [2]
+    assert good[0].wifi == nd.Wifi(5)
