@@ -81,5 +81,9 @@ def configure_logging(level: str = "info", fmt: str = "auto", stream: IO[str] | 
 
 
 def get_logger(component: str, **context: Any) -> structlog.typing.FilteringBoundLogger:
-    """A logger bound to a component name (``component`` key in every event)."""
-    return cast(structlog.typing.FilteringBoundLogger, structlog.get_logger().bind(component=component, **context))
+    """A logger bound to a component name (``component`` key in every event).
+
+    Lazy: it follows the configuration current at each call, so module-level loggers created at import
+    time honour a later ``configure_logging`` (level, format, stream).
+    """
+    return cast(structlog.typing.FilteringBoundLogger, structlog.get_logger(component=component, **context))
