@@ -31,9 +31,12 @@ from gesture_daemon.logs import get_logger
 class FrameLike(Protocol):
     """What the pipeline needs of a decoded frame."""
 
-    image: np.ndarray
-    frame_number: int
-    arrival_s: float
+    @property
+    def image(self) -> np.ndarray: ...
+    @property
+    def frame_number(self) -> int: ...
+    @property
+    def arrival_s(self) -> float: ...
 
 
 class RecognizerLike(Protocol):
@@ -191,6 +194,7 @@ class ClassifierPool:
         self._reorder = ReorderBuffer()
         self.stats = PoolStats()
         self.last_result_s: float | None = None
+        self._busy: dict[int, float] = {}
         self._log = get_logger("classifier_pool")
         self._executor: concurrent.futures.Executor
         if kind == "process":
@@ -201,6 +205,10 @@ class ClassifierPool:
             self._executor = concurrent.futures.ThreadPoolExecutor(
                 max_workers=workers, thread_name_prefix="classifier"
             )
+
+    def oldest_in_flight_s(self) -> float | None:
+        """Clock time at which the longest-running classification began (None when idle)."""
+        return min(self._busy.values()) if self._busy else None
 
     @property
     def discarded_out_of_order(self) -> int:
@@ -225,6 +233,7 @@ class ClassifierPool:
                 self.stats.stale_dropped += 1
                 continue
             self._reorder.started(frame.frame_number)
+            self._busy[index] = self._clock()
             try:
                 if self._kind == "process":
                     started, detection, finished = await loop.run_in_executor(
@@ -243,6 +252,8 @@ class ClassifierPool:
                 self.stats.classified += 1
                 self.stats.latencies_s.append(finished - frame.arrival_s)
                 ready = self._reorder.finished(result)
+            finally:
+                self._busy.pop(index, None)
             for item in ready:
                 self.last_result_s = self._clock()
                 out = self._on_result(item)

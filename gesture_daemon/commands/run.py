@@ -1,0 +1,120 @@
+"""``gesture-daemon run``: fly the configured drone (or the built-in simulator) until stopped."""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import sys
+from pathlib import Path
+from typing import Any, TextIO
+
+from gesture_daemon.config import Settings, load_settings
+from gesture_daemon.errors import UserInputError
+from gesture_daemon.logs import configure_logging
+
+
+def register(sub: Any) -> None:
+    p = sub.add_parser("run", help="fly the drone by gestures (the daemon)")
+    p.add_argument("--config", type=Path, default=None, help="config file (default: built-in defaults)")
+    p.add_argument(
+        "--simulate", action="store_true", help="start the built-in simulator on loopback and fly it"
+    )
+    p.add_argument(
+        "--scenario", type=Path, default=None, help="with --simulate: play this scenario, then exit"
+    )
+    p.add_argument("--narrate", action="store_true", help="print readable progress and a summary")
+    p.add_argument(
+        "--log-file", type=Path, default=None, help="write the structured logs here instead of stdout"
+    )
+    p.add_argument("--summary-json", type=Path, default=None, help="write the run summary as JSON here")
+    p.set_defaults(func=run)
+
+
+def _with_sim_ports(settings: Settings, ports: Any) -> Settings:
+    drone = settings.drone.model_copy(
+        update={
+            "host": settings.simulator.bind,
+            "at_port": ports.at,
+            "navdata_port": ports.navdata,
+            "video_port": ports.video,
+            "control_port": ports.control,
+        }
+    )
+    return settings.model_copy(update={"drone": drone})
+
+
+def _print_summary(summary: dict[str, Any], out: TextIO) -> None:
+    frames = summary["frames"]
+    lat = summary["latency_ms"]
+    loop = summary["command_loop"]
+    cmds = ", ".join(f"{k} x{v}" for k, v in sorted(summary["commands"].items())) or "none"
+    out.write("\n== summary ==\n")
+    out.write(f"exit code        {summary['exit_code']} ({summary['reason'] or 'stopped'})\n")
+    out.write(f"duration         {summary['duration_s']} s\n")
+    out.write(f"commands         {cmds}\n")
+    if summary["refused"]:
+        out.write(f"rejected         {summary['refused']}\n")
+    out.write(f"failsafes        {', '.join(summary['failsafes']) or 'none'}\n")
+    out.write(f"flight phases    {' -> '.join(summary['flight_phases']) or '-'}\n")
+    out.write(
+        f"frames           {frames['received']} received, {frames['decoded']} decoded, "
+        f"{frames['classified']} classified, {frames['dropped_queue']} dropped (queue), "
+        f"{frames['dropped_stale']} too old, {frames['decode_errors']} decode errors\n"
+    )
+    out.write(f"latency          frame to decision p50 {lat['p50']} ms, p95 {lat['p95']} ms\n")
+    out.write(
+        f"command loop     {loop['ticks']} ticks, period p50 {loop['period_p50_ms']} ms, p99 {loop['period_p99_ms']} ms\n"
+    )
+    out.write(f"pictures         {', '.join(summary['pictures']) or 'none'}\n")
+    out.flush()
+
+
+async def _main(
+    args: argparse.Namespace, settings: Settings, narrate: TextIO | None
+) -> tuple[int, dict[str, Any]]:
+    from gesture_daemon.daemon import Daemon
+
+    simulator = None
+    simulate = args.simulate or settings.drone.host == "sim"
+    if args.scenario is not None and not simulate:
+        raise UserInputError("--scenario needs --simulate (or drone.host: sim)")
+    if simulate:
+        from gesture_daemon.sim.scenario import load_scenario
+        from gesture_daemon.sim.simulator import SimPorts, Simulator
+
+        scenario = load_scenario(args.scenario) if args.scenario is not None else None
+        simulator = Simulator(settings, scenario, SimPorts.free())
+        await simulator.start()
+        settings = _with_sim_ports(settings, simulator.ports)
+    try:
+        daemon = Daemon(settings, config_path=args.config, simulator=simulator, narrate=narrate)
+        code = await daemon.run()
+        return code, daemon.summary_dict()
+    finally:
+        if simulator is not None:
+            await simulator.stop()
+
+
+def run(args: argparse.Namespace) -> int:
+    settings = load_settings(args.config) if args.config is not None else Settings()
+    log_stream: TextIO | None = None
+    if args.log_file is not None:
+        args.log_file.parent.mkdir(parents=True, exist_ok=True)
+        log_stream = args.log_file.open("a", encoding="utf-8")
+    configure_logging(
+        settings.logging.level, "json" if log_stream else settings.logging.format, stream=log_stream
+    )
+    narrate = sys.stdout if args.narrate else None
+    try:
+        code, summary = asyncio.run(_main(args, settings, narrate))
+    finally:
+        if log_stream is not None:
+            log_stream.close()
+    if args.narrate:
+        _print_summary(summary, sys.stdout)
+        if args.log_file is not None:
+            sys.stdout.write(f"structured log   {args.log_file}\n")
+    if args.summary_json is not None:
+        args.summary_json.write_text(json.dumps(summary, indent=2) + "\n")
+    return code
