@@ -372,8 +372,6 @@ class FlightModel:
             phi_t = p.roll * lim.euler_angle_max_rad
             vz_t = p.gaz * lim.control_vz_max_m_s
             yaw_rate_t = p.yaw * lim.control_yaw_rad_s
-            fwd_t = -theta_t * SPEED_PER_RAD_M_S
-            right_t = phi_t * SPEED_PER_RAD_M_S
             wind_k = 1.0
         else:  # HOVERING
             wind_k = HOVER_WIND_FRACTION
@@ -382,6 +380,12 @@ class FlightModel:
             yaw_rate_t = 2 * math.pi / CALIB_DURATION_S
             self._calib_left_s -= dt
 
+        theta = _lag(s.theta_rad, theta_t, ANGLE_TAU_S, dt)
+        phi = _lag(s.phi_rad, phi_t, ANGLE_TAU_S, dt)
+        if s.phase is Phase.FLYING:
+            # The ground speed follows the tilt the drone actually has, not the one asked for.
+            fwd_t = -theta * SPEED_PER_RAD_M_S
+            right_t = phi * SPEED_PER_RAD_M_S
         fx, fy = math.sin(s.psi_rad), -math.cos(s.psi_rad)
         rx, ry = math.cos(s.psi_rad), math.sin(s.psi_rad)
         tx = fwd_t * fx + right_t * rx + wind_k * inputs.wind_m_s[0]
@@ -407,8 +411,8 @@ class FlightModel:
             vx_m_s=vx if z > 0.0 else 0.0,
             vy_m_s=vy if z > 0.0 else 0.0,
             vz_m_s=vz,
-            theta_rad=_lag(s.theta_rad, theta_t, ANGLE_TAU_S, dt),
-            phi_rad=_lag(s.phi_rad, phi_t, ANGLE_TAU_S, dt),
+            theta_rad=theta,
+            phi_rad=phi,
             psi_rad=psi,
             phase_time_s=phase_time,
             calibrating=self._calib_left_s > 0.0,
@@ -436,10 +440,11 @@ class FlightModel:
         return math.hypot(self._state.x_m, self._state.y_m)
 
     def operator_bearing_rad(self) -> float:
-        """Angle between the camera axis and the direction of the operator (0 = dead ahead)."""
+        """Angle from the camera axis to the operator (at the origin): 0 dead ahead, > 0 to the right."""
         s = self._state
         fx, fy = math.sin(s.psi_rad), -math.cos(s.psi_rad)
+        rx, ry = math.cos(s.psi_rad), math.sin(s.psi_rad)
         ox, oy = -s.x_m, -s.y_m
         if math.hypot(ox, oy) < 1e-9:
             return 0.0
-        return _wrap(math.atan2(ox, oy) - math.atan2(fx, fy))
+        return math.atan2(ox * rx + oy * ry, ox * fx + oy * fy)
