@@ -114,7 +114,7 @@ def test_pcmd_progressive_flag_and_nan() -> None:
 def test_ftrim_refused_in_flight_and_calib_refused_on_the_ground() -> None:
     d = make()
     feed(d, "AT*FTRIM=1\rAT*CALIB=2,0\r", 100.0)
-    assert not d.events.named("sim_command_refused")[0]["name"] == "FTRIM"
+    assert d.events.named("sim_command_refused")[0]["name"] != "FTRIM"
     assert d.events.named("sim_command_refused")[0]["name"] == "CALIB"
     t = fly_with(d, 100.0, 5.0, "AT*REF={seq},512\r")
     feed(d, f"AT*FTRIM={d.link.last_seq + 1}\r", t)

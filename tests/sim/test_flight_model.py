@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import pytest
@@ -207,7 +208,7 @@ def test_calibration_turns_a_full_circle_in_flight_only() -> None:
     for _ in range(round(5.0 / DT)):
         m.step(DT, FlightInputs(takeoff=True))
         psi.append(m.state.psi_rad)
-    unwrapped = sum(((b - a + math.pi) % (2 * math.pi)) - math.pi for a, b in zip(psi, psi[1:]))
+    unwrapped = sum(((b - a + math.pi) % (2 * math.pi)) - math.pi for a, b in itertools.pairwise(psi))
     assert unwrapped == pytest.approx(2 * math.pi, abs=0.3)
     assert not m.state.calibrating
 

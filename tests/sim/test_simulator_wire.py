@@ -12,7 +12,7 @@ from gesture_daemon.ardrone import at
 from gesture_daemon.ardrone.navdata import ControlState, StateFlag
 from gesture_daemon.ardrone.pave import FrameType
 from gesture_daemon.config import Settings
-from gesture_daemon.sim.simulator import Simulator, SimPorts
+from gesture_daemon.sim.simulator import SimPorts, Simulator
 from tests.sim.client import AtClient, NavdataClient, VideoClient, bootstrap
 
 
