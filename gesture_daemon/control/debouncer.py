@@ -42,6 +42,9 @@ from typing import Literal
 
 from gesture_daemon.config import GESTURES
 
+TIME_EPS_S = 1e-9
+"""Time comparisons against a limit treat differences within this as equal (float sums of ticks)."""
+
 
 @dataclass(frozen=True)
 class StableGesture:
@@ -160,7 +163,7 @@ class Debouncer:
     ) -> list[GestureChange]:
         """Add one fresh classifier result at ``now``; return the stable-gesture changes it caused."""
         changes = self.expire(now)
-        if self._last_result_s is not None and now - self._last_result_s >= self.lost_after_s:
+        if self._last_result_s is not None and now - self._last_result_s >= self.lost_after_s - TIME_EPS_S:
             self._window.clear()
         self._last_result_s = now
         counted = self._classify(gesture, score, distance_m)
@@ -208,11 +211,23 @@ class Debouncer:
     def expire(self, now: float) -> list[GestureChange]:
         """Drop the stable gesture when it has not been seen for ``lost_after_s``."""
         current = self._stable
-        if current is None or now - current.last_seen_s < self.lost_after_s:
+        if current is None or now - current.last_seen_s < self.lost_after_s - TIME_EPS_S:
             return []
         self._stable = None
         self._window.clear()
         return [GestureChange("lost", current.gesture, now, current.held_s(now), current.episode)]
+
+    def absent_gestures(self) -> frozenset[str]:
+        """Gestures the window shows as absent: it is full (N fresh results) and they count fewer than
+        K times. Empty while the window is not full, so a gesture seen from the very first result
+        (held across a restart) is never reported absent."""
+        if len(self._window) < self.n:
+            return frozenset()
+        counts = {g: 0 for g in GESTURES}
+        for e in self._window:
+            if e.gesture is not None:
+                counts[e.gesture] += 1
+        return frozenset(g for g, c in counts.items() if c < self.k)
 
     def last_seen_s(self, gesture: str) -> float | None:
         """The newest time ``gesture`` counted in the window, or None."""
@@ -231,6 +246,6 @@ class Debouncer:
         """Median distance of the counted results in the window, if at least K counted and the newest
         is younger than ``lost_after_s``; otherwise None (the operator's distance is not known)."""
         counted = [e for e in self._window if e.gesture is not None]
-        if len(counted) < self.k or now - counted[-1].time_s >= self.lost_after_s:
+        if len(counted) < self.k or now - counted[-1].time_s >= self.lost_after_s - TIME_EPS_S:
             return None
         return self._median_distance()

@@ -38,11 +38,12 @@ table (palm held from the ground through take-off) fires no discrete binding of 
 accepted discrete command) applies to takeoff and picture, never to land. A refusal is logged once
 per episode and command with its reason.
 
-Arming. Motion needs a gesture whose onset is later than the last *disarm*. Disarm happens when the
-pilot becomes ready (so a drone found flying waits for the operator), when take-off is accepted,
-when the phase becomes FLYING, when the failsafe action changes (trigger or clear), and on a config
-reload. A gesture held across any of these must be released and shown again. Losing sight of the
-operator ends the episode (``operator_lost``), so the next gesture is fresh by construction.
+Arming. Motion needs a gesture that, since the last *disarm*, has been seen absent (a full window
+of N fresh results counting it fewer than K times, ``Debouncer.absent_gestures``) and then became
+stable again: released and shown again, freshly debounced. Disarm happens when the pilot becomes
+ready (so a drone found flying waits for the operator, even one showing a gesture from the first
+frame), when take-off is accepted, when the phase becomes FLYING, when the failsafe action changes
+(trigger or clear), when the operator is lost (``operator_lost``), and on a config reload.
 
 Conventions (AR.Drone PCMD): roll negative = the drone flies to ITS left (the operator, facing the
 drone, sees it move to the operator's right); pitch negative = forward (towards the operator),
@@ -60,7 +61,7 @@ from collections import deque
 from dataclasses import dataclass
 
 from gesture_daemon.config import DISCRETE_COMMANDS, MOTION_COMMANDS, Binding, Command, Settings
-from gesture_daemon.control.debouncer import Debouncer, GestureChange, StableGesture
+from gesture_daemon.control.debouncer import TIME_EPS_S, Debouncer, GestureChange, StableGesture
 from gesture_daemon.control.events import (
     CTRL_LANDED,
     ClassifierResult,
@@ -168,7 +169,7 @@ class Pilot:
         self._last_video_s: float | None = None
         self._last_result_s: float | None = None
         self._last_frame_number: int | None = None
-        self._disarmed_at_s = -math.inf
+        self._absent_since_disarm: set[str] = set()
         self._episode: int | None = None
         self._episode_done: set[Command] = set()
         self._episode_said: set[tuple[Command, str]] = set()
@@ -251,7 +252,7 @@ class Pilot:
             self._leds.append(LedRequest(anim, leds.freq_hz, leds.duration_s, reason))
 
     def _disarm(self, now: float, reason: str) -> None:
-        self._disarmed_at_s = now
+        self._absent_since_disarm = set()
         self._log("motion_disarmed", now, reason=reason)
 
     def _flight_logs(self, prev: FlightPhase, logs: list[LogEvent], now: float) -> None:
@@ -274,9 +275,12 @@ class Pilot:
                 self._log("gesture_released", ch.time_s, gesture=ch.gesture, held_s=round(ch.held_s, 3))
             else:
                 self._log("operator_lost", ch.time_s, gesture=ch.gesture, held_s=round(ch.held_s, 3))
+                self._disarm(ch.time_s, "operator_lost")
 
     def _armed(self, stable: StableGesture | None) -> bool:
-        return stable is not None and stable.onset_s > self._disarmed_at_s
+        # While G is stable it counts K or more, so G can only be in the absent set if it was seen
+        # absent after the disarm and before this episode's onset.
+        return stable is not None and stable.gesture in self._absent_since_disarm
 
     # ----------------------------------------------------------------- feed
 
@@ -310,7 +314,7 @@ class Pilot:
                 flying_bit=status.flying,
                 battery_pct=status.battery_pct,
             )
-            self._disarmed_at_s = now
+            self._absent_since_disarm = set()
         prev = self._flight.phase
         logs = self._flight.on_status(status, now)
         if prev is FlightPhase.UNKNOWN and self._flight.phase is not FlightPhase.LANDED:
@@ -332,6 +336,7 @@ class Pilot:
             return
         self._last_result_s = now
         self._gesture_logs(self._debouncer.add(result.gesture, result.score, result.distance_m, now))
+        self._absent_since_disarm |= self._debouncer.absent_gestures()
 
     def _on_shutdown(self, event: ShutdownRequested, now: float) -> None:
         if self._shutdown_s is not None:
@@ -571,7 +576,7 @@ class Pilot:
 
         if cmd not in MOTION_COMMANDS:  # every Command is discrete, hover or motion
             raise InternalError(f"unhandled command {cmd!r}")
-        if now - stable.last_seen_s >= self.settings.control.release_hover_s:
+        if now - stable.last_seen_s >= self.settings.control.release_hover_s - TIME_EPS_S:
             return None, None  # released or out of sight: hover
         refusal = self._motion_refusal(verdict, stable)
         if refusal is not None:

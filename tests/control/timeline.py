@@ -20,7 +20,9 @@ from gesture_daemon.control import (
     VideoFrameSeen,
 )
 from gesture_daemon.control.events import (
+    CTRL_DEFAULT,
     CTRL_HOVERING,
+    CTRL_INIT,
     CTRL_LANDED,
     CTRL_TRANS_LANDING,
     CTRL_TRANS_TAKEOFF,
@@ -60,7 +62,7 @@ class ToyDrone:
 
     def status(self) -> DroneStatus:
         return DroneStatus(
-            flying=self.ctrl_state != CTRL_LANDED,
+            flying=self.ctrl_state not in (CTRL_LANDED, CTRL_DEFAULT, CTRL_INIT),
             ctrl_state=self.ctrl_state,
             battery_pct=self.battery_pct,
             altitude_m=self.altitude_m,
@@ -72,7 +74,9 @@ class Timeline:
     """Plays a pilot against a toy drone at 30 Hz: each tick feeds navdata, a video frame and a
     classifier result (as asked), polls, then lets the drone react to the take-off bit."""
 
-    def __init__(self, settings: Settings | None = None, drone: ToyDrone | None = None, start_s: float = 100.0):
+    def __init__(
+        self, settings: Settings | None = None, drone: ToyDrone | None = None, start_s: float = 100.0
+    ):
         self.settings = settings or Settings()
         self.pilot = Pilot(self.settings)
         self.drone = drone or ToyDrone()
@@ -130,7 +134,9 @@ class Timeline:
         raise AssertionError(f"condition not reached within {timeout_s} s (phase {self.last.phase})")
 
     def events(self, name: str, **match: object) -> list[LogEvent]:
-        return [e for e in self.logs if e.event == name and all(e.fields.get(k) == v for k, v in match.items())]
+        return [
+            e for e in self.logs if e.event == name and all(e.fields.get(k) == v for k, v in match.items())
+        ]
 
     def take_off(self) -> None:
         """Palm until flying, then show nothing until the operator is lost (a clean start in the air)."""
