@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+import itertools
 from collections.abc import AsyncIterator
 
 import pytest
@@ -81,7 +82,7 @@ async def test_navdata_loss_leaves_sequence_gaps(
     sim.inject(NavdataLoss(percent=50, duration=3.0))
     nav.drain()
     seqs = [(await nav.recv()).sequence for _ in range(12)]
-    gaps = sum(1 for a, b in zip(seqs, seqs[1:]) if b - a > 1)
+    gaps = sum(1 for a, b in itertools.pairwise(seqs) if b - a > 1)
     assert gaps >= 2
     assert seqs == sorted(seqs)
 
@@ -144,7 +145,7 @@ async def test_wind_drifts_and_emergency_falls(sim: Simulator, link: tuple[Navda
 
 
 async def test_reboot_goes_back_to_bootstrap(sim: Simulator, link: tuple[NavdataClient, AtClient]) -> None:
-    nav, atc = link
+    nav, _atc = link
     before = (await nav.latest()).sequence
     assert before > 3
     sim.inject(Reboot(duration=0.5))
