@@ -66,6 +66,9 @@ class FailsafeAction(IntEnum):
         """Lower-case name for logs."""
         return self.name.lower()
 
+    def __str__(self) -> str:
+        return self.label
+
 
 RULES: tuple[str, ...] = (
     "navdata_silent",
