@@ -196,15 +196,16 @@ _PHALANGES = {  # proximal, middle, distal lengths
     "ring": (0.220, 0.132, 0.100),
     "little": (0.172, 0.100, 0.090),
 }
-_RADIUS = {"index": 0.050, "middle": 0.052, "ring": 0.048, "little": 0.041}
+_RADIUS = {"index": 0.052, "middle": 0.054, "ring": 0.050, "little": 0.043}
 _PALM = np.array(  # palm outline of a right hand (palm view), runs past the wrist crease at y = 0
     [
-        (-0.165, -0.25),
-        (0.150, -0.25),
-        (0.150, 0.0),
-        (0.200, 0.085),
-        (0.222, 0.220),
-        (0.210, 0.380),
+        (-0.150, -0.25),
+        (0.140, -0.25),
+        (0.140, 0.0),
+        (0.175, 0.060),
+        (0.212, 0.170),
+        (0.222, 0.300),
+        (0.210, 0.400),
         (0.196, 0.478),
         (0.170, 0.525),
         (0.100, 0.545),
@@ -215,8 +216,9 @@ _PALM = np.array(  # palm outline of a right hand (palm view), runs past the wri
         (-0.170, 0.478),
         (-0.196, 0.430),
         (-0.210, 0.300),
-        (-0.200, 0.120),
-        (-0.170, 0.0),
+        (-0.195, 0.140),
+        (-0.165, 0.050),
+        (-0.150, 0.0),
     ]
 )
 _PALM_LINES = [  # heart, head and life lines (x, y)
@@ -280,7 +282,7 @@ def _finger(name: str, pose: FingerPose, shape: HandShape, k: int) -> list[Capsu
     z = np.array([0.0, 0.0, 1.0])
     lengths = [v * shape.finger_length[k] for v in _PHALANGES[name]]
     r0 = _RADIUS[name] * shape.width
-    radii = [r0, r0 * 0.93, r0 * 0.86, r0 * 0.78]
+    radii = [r0, r0 * 0.95, r0 * 0.9, r0 * 0.84]
     caps: list[Capsule] = []
     theta = 0.0
     joint = base
@@ -369,7 +371,7 @@ def forearm(
     """Forearm from the wrist crease down (flat-cut at the wrist), and a sleeve from ``sleeve_start``."""
     b = math.radians(bend_deg)
     d = np.array([math.sin(b), -math.cos(b), 0.0])
-    r0, r1 = 0.150 * shape.forearm_width, 0.205 * shape.forearm_width
+    r0, r1 = 0.142 * shape.forearm_width, 0.19 * shape.forearm_width
     a = np.array([0.0, 0.0, -0.01])
     caps = [Capsule(a=a, b=a + d * length, ra=r0, rb=r1, hand=False, cap_a=False)]
     if sleeve_start < length:
@@ -509,9 +511,10 @@ def base_pose(name: str) -> HandPose:
             "ok_sign",
             "right",
             "palm",
-            (FingerPose(-4, 42, 68, 40), _ext(0, 6), _ext(-8, 6), _ext(-18, 6)),
-            ((0.30, 0.62, 0.72), (0.02, 0.80, 0.60), (-0.30, 0.80, 0.52)),
-            (0.3, 0.2, -0.9),
+            (FingerPose(-4, 50, 75, 40), _ext(0, 6), _ext(-8, 6), _ext(-18, 6)),
+            ((0.30, 0.75, 0.45), (0.0, 0.80, 0.60), (-0.20, 0.75, 0.60)),
+            (1.0, 0.0, -0.3),
+            yaw_deg=-55.0,
         )
     if name == "relaxed":
         return HandPose(
@@ -589,5 +592,5 @@ def random_shape(rng: np.random.Generator) -> HandShape:
         thumb_length=float(rng.uniform(0.92, 1.08)),
         width=float(rng.uniform(0.88, 1.12)),
         palm_width=float(rng.uniform(0.93, 1.07)),
-        forearm_width=float(rng.uniform(0.88, 1.15)),
+        forearm_width=float(rng.uniform(0.93, 1.07)),
     )

@@ -89,6 +89,8 @@ class SceneSpec:
     compress: bool = True
     diagonal_fov_deg: float = camera.DEFAULT_DIAGONAL_FOV_DEG
     hand_height_m: float = camera.DEFAULT_HAND_HEIGHT_M
+    anchor: tuple[float, float] | None = None
+    """Centre of the subject's box as fractions of the frame (x, y); None = drawn from the seed."""
 
     def validate(self) -> None:
         """Raise :class:`SceneSpecError` naming the first bad field."""
@@ -115,6 +117,8 @@ class SceneSpec:
             raise SceneSpecError(f"distance must be within 0.1..20 m, got {self.distance_m}")
         if self.seed < 0:
             raise SceneSpecError(f"seed must not be negative, got {self.seed}")
+        if self.anchor is not None and not all(0.0 <= v <= 1.0 for v in self.anchor):
+            raise SceneSpecError(f"anchor must be fractions of the frame in 0..1, got {self.anchor}")
 
 
 @dataclass(frozen=True)
@@ -323,7 +327,7 @@ class _Raster:
         elif c.material == "sleeve":
             alb[:] = pal.sleeve
             # a little weave so sleeves are not flat plastic
-            alb *= (1.0 + 0.04 * np.sin(px * 2.1) * np.sin(py * 1.7))[..., None]
+            alb *= (1.0 + 0.04 * np.abs((px * 1.3) % 2.0 - 1.0) * np.abs((py * 0.9) % 2.0 - 1.0))[..., None]
         else:
             d = c.dorsal
             dl = math.sqrt(float(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])) or 1.0
@@ -401,12 +405,23 @@ class _Raster:
                     alb *= (1.0 - 0.04 * lines.astype(np.float64) / 255.0)[..., None]
         self._write(sl, win, z, n, alb, s.hand)
 
-    def shade(self, light: LightParams) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def shade(
+        self, light: LightParams, rng: np.random.Generator
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Shade and downsample: premultiplied colour (h, w, 3), coverage (h, w), hand coverage (h, w)."""
         cov = np.isfinite(self.z)
         if not cov.any():
             zero = np.zeros((self.h, self.w))
             return np.zeros((self.h, self.w, 3)), zero, zero
+        # skin blotches and pores: low-frequency and fine albedo variation
+        gh, gw = cov.shape
+        cell = max(2.0, 0.06 * self.unit * self.ss)
+        sh, sw = max(2, int(gh / cell) + 2), max(2, int(gw / cell) + 2)
+        small = np.clip(128.0 + 50.0 * rng.normal(0.0, 1.0, size=(sh, sw)), 0, 255).astype(np.uint8)
+        low = cv2.resize(small, (gw, gh), interpolation=cv2.INTER_LINEAR_EXACT).astype(np.float64)
+        fine = rng.normal(0.0, 1.0, size=(gh, gw))
+        tex = 1.0 + 0.045 * (low - 128.0) / 50.0 + 0.018 * fine
+        self.alb *= tex[..., None]
         lx, ly, lz = light.light_dir
         n = self.n
         lam = np.clip(n[..., 0] * lx + n[..., 1] * ly + n[..., 2] * lz, 0.0, 1.0)
@@ -422,7 +437,10 @@ class _Raster:
         col = self.alb * (shade * (1.0 - 0.55 * ao))[..., None]
         # subsurface: skin in shadow turns warmer instead of grey
         col += self.alb * ((1.0 - lam) * 0.1)[..., None] * np.array([0.5, 0.8, 1.35])
-        col += (0.05 * nh**28)[..., None]
+        nh2 = nh * nh
+        nh4 = nh2 * nh2
+        nh8 = nh4 * nh4
+        col += (0.05 * (nh8 * nh8 * nh8 * nh4))[..., None]
         col *= cov[..., None]
         ss = self.ss
         h, w = self.h, self.w
@@ -430,8 +448,11 @@ class _Raster:
         def down(a: np.ndarray) -> np.ndarray:
             if ss == 1:
                 return a
-            shp = (h, ss, w, ss, *a.shape[2:])
-            return a.reshape(shp).mean(axis=(1, 3))
+            acc = np.zeros((h, w, *a.shape[2:]))
+            for i in range(ss):  # fixed summation order: identical on every CPU
+                for j in range(ss):
+                    acc += a[i::ss, j::ss]
+            return acc / (ss * ss)
 
         return down(col), down(cov.astype(np.float64)), down((cov & self.hand).astype(np.float64))
 
@@ -453,6 +474,7 @@ class _Subject:
     geom: HandGeometry
     unit_px: float
     palette: Palette
+    rng: np.random.Generator
     decals: list[tuple[str, tuple[float, ...]]] = field(default_factory=list)
 
 
@@ -497,7 +519,7 @@ def _rasterize(
         r.slab(s, subject.palette)
     for c in subject.geom.capsules:
         r.capsule(c, subject.palette)
-    col, cov, hand = r.shade(light)
+    col, cov, hand = r.shade(light, subject.rng)
     return col, cov, hand, (x0, y0)
 
 
@@ -506,10 +528,19 @@ def _rasterize(
 
 
 def _place(
-    bounds: tuple[float, float, float, float], width: int, height: int, rng: np.random.Generator
+    bounds: tuple[float, float, float, float],
+    width: int,
+    height: int,
+    rng: np.random.Generator,
+    anchor: tuple[float, float] | None = None,
 ) -> tuple[float, float]:
-    """Offset that puts a box of these bounds (relative to the origin) fully inside the frame."""
+    """Offset that puts a box of these bounds (relative to the origin) fully inside the frame.
+
+    With ``anchor``, the box centre goes to that fraction of the frame instead.
+    """
     bw, bh = bounds[2] - bounds[0], bounds[3] - bounds[1]
+    if anchor is not None:
+        return anchor[0] * width - bw / 2.0 - bounds[0], anchor[1] * height - bh / 2.0 - bounds[1]
     m = 3.0
     left = float(rng.uniform(m, width - bw - m)) if width - bw - 2 * m > 0 else (width - bw) / 2.0
     top = float(rng.uniform(m, height - bh - m)) if height - bh - 2 * m > 0 else (height - bh) / 2.0
@@ -536,8 +567,8 @@ def _hand_subject(
     placed = _to_screen(geom, unit, 0.0, 0.0)
     hb = _bounds(placed, hand_only=True)
     assert hb is not None
-    dx, dy = _place(hb, w, h, rng)
-    return _Subject(_to_screen(geom, unit, dx, dy), unit, palette), target
+    dx, dy = _place(hb, w, h, rng, spec.anchor)
+    return _Subject(_to_screen(geom, unit, dx, dy), unit, palette, rng), target
 
 
 def _face_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -> _Subject:
@@ -578,7 +609,7 @@ def _face_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -
     b = _bounds(g, hand_only=False)
     assert b is not None
     head_b = (b[0], -0.7 * fpx, b[2], 0.5 * fpx)
-    dx, dy = _place(head_b, w, h, rng)
+    dx, dy = _place(head_b, w, h, rng, spec.anchor)
     g = g.transformed(np.eye(3), np.array([dx, dy, 0.0]))
     eye = tuple(float(c) * 0.25 for c in palette.skin)
     decals: list[tuple[str, tuple[float, ...]]] = []
@@ -598,7 +629,7 @@ def _face_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -
         )
     decals.append(("line", (dx - 0.08 * fpx, dy + 0.2 * fpx, dx + 0.08 * fpx, dy + 0.2 * fpx, *eye)))
     decals.append(("line", (dx, dy + 0.0 * fpx, dx - 0.02 * fpx, dy + 0.1 * fpx, *(v * 2.5 for v in eye))))
-    return _Subject(g, fpx, palette, decals)
+    return _Subject(g, fpx, palette, rng, decals)
 
 
 def _object_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -> _Subject:
@@ -632,8 +663,8 @@ def _object_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette)
         s.thickness *= px
     b = _bounds(g, hand_only=False)
     assert b is not None
-    dx, dy = _place(b, w, h, rng)
-    return _Subject(g.transformed(np.eye(3), np.array([dx, dy, 0.0])), px, palette)
+    dx, dy = _place(b, w, h, rng, spec.anchor)
+    return _Subject(g.transformed(np.eye(3), np.array([dx, dy, 0.0])), px, palette, rng)
 
 
 def _arm_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -> _Subject:
@@ -654,7 +685,7 @@ def _arm_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) ->
     else:
         cx, cy = w + 0.15 * unit, float(rng.uniform(0.1, 0.6)) * h
         geom = geom.transformed(rotation(-90.0))
-    return _Subject(_to_screen(geom, unit, cx, cy), unit, palette)
+    return _Subject(_to_screen(geom, unit, cx, cy), unit, palette, rng)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -744,6 +775,31 @@ class _CamParams:
     crf: int
 
 
+_LUT_SIZE = 16384
+
+
+def tone_lut(gamma: float) -> np.ndarray:
+    """Tone curve ``x ** gamma`` sampled at ``_LUT_SIZE`` levels, to uint8 (scalar libm: same everywhere)."""
+    step = 1.0 / (_LUT_SIZE - 1)
+    vals = [min(255, max(0, round(math.pow(i * step, gamma) * 255.0))) for i in range(_LUT_SIZE)]
+    return np.array(vals, dtype=np.uint8)
+
+
+def tone(sig: np.ndarray, gamma: float, lut: np.ndarray | None = None) -> np.ndarray:
+    """Exposed linear signal (float, 0..1) → 8-bit pixel values through the tone curve."""
+    table = tone_lut(gamma) if lut is None else lut
+    idx = np.rint(np.clip(sig, 0.0, 1.0) * np.float32(_LUT_SIZE - 1)).astype(np.int32)
+    return table[idx]
+
+
+def expose(linear: np.ndarray, light: LightParams) -> np.ndarray:
+    """Scene radiance → sensor signal: illumination falloff, exposure and white balance (float32)."""
+    h, w = linear.shape[:2]
+    wb = np.array(light.white_balance, dtype=np.float32)
+    sig = linear.astype(np.float32) * illumination_map(w, h, light)[..., None]
+    return sig * (np.float32(light.exposure) * wb)
+
+
 def _camera(
     linear: np.ndarray, light: LightParams, rng: np.random.Generator, spec: SceneSpec
 ) -> tuple[np.ndarray, _CamParams]:
@@ -753,20 +809,16 @@ def _camera(
     angle = float(rng.uniform(0.0, math.pi))
     defocus = float(rng.uniform(0.0, 1.3)) if rng.uniform() < 0.5 else 0.0
     crf = int(rng.integers(22, 33))
-    wb = np.array(light.white_balance, dtype=np.float32)
-    sig = linear.astype(np.float32) * illumination_map(w, h, light)[..., None]
-    sig = sig * np.float32(light.exposure) * wb
+    sig = expose(linear, light)
     noise = rng.standard_normal((h, w, 3), dtype=np.float32)
     chroma = rng.standard_normal((h // 2, w // 2, 1), dtype=np.float32)
     if not spec.degrade:
-        out = np.clip(sig, 0.0, 1.0) ** np.float32(light.gamma)
-        return np.rint(out * 255.0).astype(np.uint8), _CamParams(0.0, 0.0, 0.0, 0)
+        return tone(sig, light.gamma), _CamParams(0.0, 0.0, 0.0, 0)
     # sensor noise: read noise plus shot noise, in the linear domain before the tone curve
     sd = np.float32(light.noise_sigma / 255.0) * np.sqrt(np.float32(0.35) + np.clip(sig, 0.0, 1.0) * 0.65)
     chroma_up = np.repeat(np.repeat(chroma, 2, axis=0), 2, axis=1)
     sig = sig + sd * (noise * np.float32(0.8) + chroma_up * np.float32(0.45))
-    out = np.clip(sig, 0.0, 1.0) ** np.float32(light.gamma)
-    img = np.rint(out * 255.0).astype(np.uint8)
+    img = tone(sig, light.gamma)
     img = _motion_blur(img, motion, angle)
     if defocus > 0.05:
         img = cv2.GaussianBlur(img, (0, 0), defocus)  # 8-bit Gaussian blur is bit-exact in OpenCV 4
@@ -818,8 +870,31 @@ def _draw_decals(img: np.ndarray, decals: list[tuple[str, tuple[float, ...]]], u
             )
 
 
-def render_scene(spec: SceneSpec) -> RenderedScene:
-    """Render ``spec``: image, hand mask, tight box (five gestures only) and full truth."""
+@dataclass
+class Composition:
+    """A scene before the camera: linear radiance plus the pieces the live camera reuses."""
+
+    spec: SceneSpec
+    background: np.ndarray
+    """Background radiance (h, w, 3) float64, 0..1."""
+    linear: np.ndarray
+    """Background with the subject composited, (h, w, 3) float64."""
+    layer: tuple[np.ndarray, np.ndarray, np.ndarray, int, int] | None
+    """The subject alone: premultiplied colour, coverage, hand coverage, and its top-left (x0, y0)."""
+    mask: np.ndarray
+    subject_mask: np.ndarray
+    light: LightParams
+    palette: Palette
+    pose: str | None
+    handedness: str | None
+    hand_height_px: float | None
+    rotation_deg: float
+    hand_scale: float
+    rng_cam: np.random.Generator
+
+
+def compose_scene(spec: SceneSpec) -> Composition:
+    """Draw ``spec``'s background and subject in linear radiance (no camera effects yet)."""
     spec.validate()
     w, h = spec.size
     seeds = np.random.SeedSequence(spec.seed).spawn(6)
@@ -831,25 +906,26 @@ def render_scene(spec: SceneSpec) -> RenderedScene:
     palette = skin_palette(rng_subject)
     roll = spec.rotation_deg if spec.rotation_deg is not None else float(rng_subject.uniform(-20.0, 20.0))
     scale = spec.hand_scale if spec.hand_scale is not None else float(rng_subject.uniform(0.94, 1.06))
-    linear = bg.astype(np.float64) / 255.0
+    bg_linear = bg.astype(np.float64) / 255.0
+    linear = bg_linear.copy()
     mask = np.zeros((h, w), dtype=bool)
     subject_mask = np.zeros((h, w), dtype=bool)
     pose_name: str | None = None
     handedness: str | None = None
     target: float | None = None
     subject: _Subject | None = None
+    layer = None
     if spec.gesture in GESTURES:
         pose_name = spec.gesture
     elif spec.gesture == "other":
         pose_name = spec.other or OTHER_POSES[int(rng_other.integers(0, len(OTHER_POSES)))]
     if pose_name is not None:
-        if pose_name in DISTRACTORS:
-            if pose_name == "face":
-                subject = _face_subject(spec, rng_pose, palette)
-            elif pose_name == "skin_object":
-                subject = _object_subject(spec, rng_pose, palette)
-            else:
-                subject = _arm_subject(spec, rng_pose, palette)
+        if pose_name == "face":
+            subject = _face_subject(spec, rng_pose, palette)
+        elif pose_name == "skin_object":
+            subject = _object_subject(spec, rng_pose, palette)
+        elif pose_name == "arm":
+            subject = _arm_subject(spec, rng_pose, palette)
         else:
             subject, target = _hand_subject(pose_name, spec, rng_pose, palette, roll, scale)
             handedness = "left" if pose_name in ("go", "v_shape", "little_finger") else "right"
@@ -863,16 +939,41 @@ def render_scene(spec: SceneSpec) -> RenderedScene:
             region += col
             subject_mask[y0 : y0 + ph, x0 : x0 + pw] = cov >= 0.5
             mask[y0 : y0 + ph, x0 : x0 + pw] = handcov >= 0.5
+            layer = (col, cov, handcov, x0, y0)
         if subject.decals:
             _draw_decals(linear, subject.decals, subject.unit_px)
-    img, cam = _camera(linear, light, rng_cam, spec)
-    box = _box_of(mask) if spec.gesture in GESTURES else None
-    truth = SceneTruth(
-        gesture=spec.gesture,
+            layer = None  # decals live in the full image only
+    return Composition(
+        spec=spec,
+        background=bg_linear,
+        linear=linear,
+        layer=layer,
+        mask=mask,
+        subject_mask=subject_mask,
+        light=light,
+        palette=palette,
         pose=pose_name,
         handedness=handedness,
+        hand_height_px=target,
+        rotation_deg=roll,
+        hand_scale=scale,
+        rng_cam=rng_cam,
+    )
+
+
+def render_scene(spec: SceneSpec) -> RenderedScene:
+    """Render ``spec``: image, hand mask, tight box (five gestures only) and full truth."""
+    comp = compose_scene(spec)
+    w, h = spec.size
+    light = comp.light
+    img, cam = _camera(comp.linear, light, comp.rng_cam, spec)
+    box = _box_of(comp.mask) if spec.gesture in GESTURES else None
+    truth = SceneTruth(
+        gesture=spec.gesture,
+        pose=comp.pose,
+        handedness=comp.handedness,
         box=box,
-        subject_box=_box_of(subject_mask),
+        subject_box=_box_of(comp.subject_mask),
         distance_m=spec.distance_m,
         distance_band=distance_band(spec.distance_m),
         lighting=spec.lighting,
@@ -880,10 +981,10 @@ def render_scene(spec: SceneSpec) -> RenderedScene:
         seed=spec.seed,
         width=w,
         height=h,
-        hand_height_px=target,
-        rotation_deg=roll,
-        hand_scale=scale,
-        skin_bgr=palette.skin,
+        hand_height_px=comp.hand_height_px,
+        rotation_deg=comp.rotation_deg,
+        hand_scale=comp.hand_scale,
+        skin_bgr=comp.palette.skin,
         exposure=light.exposure,
         gamma=light.gamma,
         noise_sigma=light.noise_sigma,
@@ -893,4 +994,4 @@ def render_scene(spec: SceneSpec) -> RenderedScene:
         defocus_sigma_px=cam.defocus_sigma,
         h264_crf=cam.crf or None,
     )
-    return RenderedScene(image=img, mask=mask, box=box, truth=truth)
+    return RenderedScene(image=img, mask=comp.mask, box=box, truth=truth)
