@@ -376,8 +376,11 @@ class Pilot:
         )
         self._watchdog.configure(s.watchdog, c)
         self._flight.takeoff_timeout_s = c.takeoff_timeout_s
-        # A gesture held across the reload must not fire a binding of the new mapping.
-        self._episode_done |= set(DISCRETE_COMMANDS)
+        # A gesture held across the reload must not fire a discrete binding of the new mapping.
+        stable = self._debouncer.stable
+        if stable is not None:
+            self._start_episode(stable)
+            self._episode_done |= set(DISCRETE_COMMANDS)
         self._log("config_reloaded", now, phase=self._flight.phase.value)
         self._disarm(now, "config_reloaded")
 
@@ -521,17 +524,20 @@ class Pilot:
             self._push(LogEvent("command_rejected", now, "info", base))
         return True
 
+    def _start_episode(self, stable: StableGesture) -> None:
+        if stable.episode != self._episode:
+            self._episode = stable.episode
+            self._episode_done = set()
+            self._episode_said = set()
+            self._episode_table = None
+
     def _operate(
         self, now: float, stable: StableGesture | None, verdict: WatchdogVerdict
     ) -> tuple[Command | None, Motion | None]:
         if stable is None:
             self._episode = None
             return None, None
-        if stable.episode != self._episode:
-            self._episode = stable.episode
-            self._episode_done = set()
-            self._episode_said = set()
-            self._episode_table = None
+        self._start_episode(stable)
         phase = self._flight.phase
         mapping = self.settings.control.mapping
         table_name: str | None = None

@@ -459,6 +459,21 @@ def test_sighup_swaps_the_mapping_without_losing_flight_state() -> None:
     assert tl.pilot.debouncer.k == 3 and tl.pilot.debouncer.n == 5
 
 
+def test_sighup_between_onset_and_poll_does_not_fire_the_new_mapping() -> None:
+    tl = Timeline()
+    tl.run(0.5)
+    quick = settings(mapping={"landed": {"fist": [Binding(command=Command.TAKEOFF, hold_s=0.0)]}})
+    # Four fist results make it stable; the reload lands before the next poll.
+    for i in range(4):
+        tl.pilot.feed(ClassifierResult(1000 + i, "fist", 1.0, 1.2, 0.0), tl.now + i / 100)
+    tl.pilot.feed(ConfigReloaded(quick), tl.now + 0.05)
+    tl.tick_no += 3
+    ds = tl.run(2.0, "fist")
+    assert not any(d.takeoff_bit for d in ds)
+    tl.run(0.5, None)
+    tl.run_until(lambda d: d.takeoff_bit, 1.0, "fist")
+
+
 def test_sighup_keeps_the_land_latch_and_shutdown() -> None:
     tl = flying_timeline(drone=ToyDrone(landing_s=3.0))
     tl.run_until(lambda d: not d.takeoff_bit, 2.0, "fist")
