@@ -27,7 +27,7 @@ the drone is on the ground. Timers start at the first ``DroneStatus`` (the pilot
 | battery_warning    | battery below ``battery_warn_pct``                    | NONE (LED + log) | battery at least ``battery_warn_pct + 2`` |
 | battery_critical   | battery below ``battery_land_pct`` or the VBAT_LOW bit | LAND (latched) | drone landed, battery at least ``battery_warn_pct`` and VBAT_LOW clear |
 | ceiling            | *air*: altitude above ``ceiling_m``                    | DESCEND  | altitude at most ``ceiling_m - 0.1``, or on the ground |
-| drone_emergency    | EMERGENCY or CUTOUT bit                               | HOVER (no motion; the firmware has cut the motors) | both bits clear |
+| drone_emergency    | EMERGENCY or CUTOUT bit (the firmware cut the motors) | LAND (latched: no motion, take-off bit low so it cannot relaunch) | drone landed and both bits clear |
 | drone_fault        | MOTORS or SOFTWARE_FAULT bit                          | LAND (latched) | drone landed and both bits clear |
 | drone_com_lost     | COM_LOST bit                                          | HOVER    | bit clear |
 | pipeline_stall     | *air*: no fresh classifier result for ``pipeline_stall_s`` | HOVER | a fresh result arrives, or on the ground |
@@ -86,7 +86,9 @@ RULES: tuple[str, ...] = (
 )
 """Every rule name, in table order."""
 
-LATCHED_RULES: frozenset[str] = frozenset({"navdata_lost", "video_lost", "battery_critical", "drone_fault"})
+LATCHED_RULES: frozenset[str] = frozenset(
+    {"navdata_lost", "video_lost", "battery_critical", "drone_emergency", "drone_fault"}
+)
 
 
 @dataclass(frozen=True)
@@ -274,8 +276,12 @@ class Watchdog:
         self, inp: WatchdogInputs, was: bool
     ) -> tuple[FailsafeAction | None, dict[str, object]]:
         st = inp.status
-        if st is not None and (st.emergency or st.cutout):
-            return FailsafeAction.HOVER, {"emergency": st.emergency, "cutout": st.cutout}
+        if st is None:
+            return (FailsafeAction.LAND, {}) if was else (None, {})
+        if st.emergency or st.cutout:
+            return FailsafeAction.LAND, {"emergency": st.emergency, "cutout": st.cutout}
+        if was and not st.landed:
+            return FailsafeAction.LAND, {}
         return None, {}
 
     def _drone_fault(self, inp: WatchdogInputs, was: bool) -> tuple[FailsafeAction | None, dict[str, object]]:

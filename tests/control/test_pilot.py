@@ -380,6 +380,15 @@ def test_emergency_in_flight_drops_the_takeoff_bit() -> None:
     ds = tl.run(0.5, None)
     assert all(not d.takeoff_bit and d.motion is None for d in ds)
     assert ds[-1].phase == "landed" and "drone_emergency" in ds[-1].failsafe_rules
+    # Still in emergency on the ground: a palm hold does not take off.
+    ds = tl.run(0.5, None) + tl.run(1.5, "palm")
+    assert not any(d.takeoff_bit for d in ds)
+    assert tl.events("command_rejected", command="takeoff", reason="drone_not_ready")
+    # The operator resets the drone (elsewhere): the rule clears and a fresh hold takes off.
+    tl.drone.flags, tl.drone.ctrl_state, tl.drone.follows_ref = {}, CTRL_LANDED, True
+    tl.run(0.5, None)
+    assert tl.last.failsafe_rules == ()
+    tl.run_until(lambda d: d.takeoff_bit, 1.5, "palm")
 
 
 # ---------------------------------------------------------------- shutdown

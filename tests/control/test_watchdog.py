@@ -145,19 +145,22 @@ def test_ceiling_descends_with_hysteresis(wd: Watchdog) -> None:
     assert run(wd, healthy(1.3, status=replace(AIR, altitude_m=2.39))).active == ()
 
 
-@pytest.mark.parametrize("flag", ["emergency", "cutout"])
-def test_emergency_and_cutout_stop_motion_until_the_bit_clears(wd: Watchdog, flag: str) -> None:
+@pytest.mark.parametrize(
+    ("flag", "rule"),
+    [
+        ("emergency", "drone_emergency"),
+        ("cutout", "drone_emergency"),
+        ("motors_problem", "drone_fault"),
+        ("software_fault", "drone_fault"),
+    ],
+)
+def test_emergencies_and_faults_land_latched_until_landed_and_clear(
+    wd: Watchdog, flag: str, rule: str
+) -> None:
     v = run(wd, healthy(1.0, status=replace(AIR, **{flag: True})))
-    assert v.active == ("drone_emergency",) and v.action is FailsafeAction.HOVER
-    assert run(wd, healthy(1.1)).active == ()
-
-
-@pytest.mark.parametrize("flag", ["motors_problem", "software_fault"])
-def test_faults_land_latched_until_landed_and_clear(wd: Watchdog, flag: str) -> None:
-    v = run(wd, healthy(1.0, status=replace(AIR, **{flag: True})))
-    assert v.active == ("drone_fault",) and v.action is FailsafeAction.LAND
-    assert run(wd, healthy(1.1)).active == ("drone_fault",)  # bit clear but still flying
-    assert run(wd, healthy(1.2, status=replace(GROUND, **{flag: True}))).active == ("drone_fault",)
+    assert v.active == (rule,) and v.action is FailsafeAction.LAND and v.land_latched
+    assert run(wd, healthy(1.1)).active == (rule,)  # bit clear but still flying
+    assert run(wd, healthy(1.2, status=replace(GROUND, **{flag: True}))).active == (rule,)
     assert run(wd, healthy(1.3, status=GROUND)).active == ()
 
 
