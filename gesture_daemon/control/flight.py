@@ -21,7 +21,7 @@ exactly in TAKING_OFF and FLYING. LANDING is a latch: nothing but a landed repor
 | LANDED     | ``request_takeoff`` (pilot accepted it)        | TAKING_OFF | |
 | LANDED     | status: airborne                               | FLYING     | someone else flew it: mirror, hover |
 | TAKING_OFF | status: airborne and steady                    | FLYING     | |
-| TAKING_OFF | ``takeoff_timeout_s`` passes, still landed      | LANDED     | ``takeoff_failed`` |
+| TAKING_OFF | ``takeoff_timeout_s`` passes, still landed (and not in TRANS_TAKEOFF) | LANDED | ``takeoff_failed`` |
 | TAKING_OFF | ``request_land``                               | LANDING    | |
 | FLYING     | ``request_land``                               | LANDING    | |
 | FLYING     | status: landed                                 | LANDED     | the drone came down by itself |
@@ -158,7 +158,7 @@ class FlightMachine:
             self.phase is FlightPhase.TAKING_OFF
             and self.phase_since_s is not None
             and now - self.phase_since_s >= self.takeoff_timeout_s
-            and (self.status is None or self.status.landed)
+            and (self.status is None or (self.status.landed and self.status.ctrl_state != CTRL_TRANS_TAKEOFF))
         ):
             logs = [
                 LogEvent("takeoff_failed", now, "warning", {"waited_s": round(now - self.phase_since_s, 3)})

@@ -22,6 +22,7 @@ from gesture_daemon.control.events import (
     CTRL_TRANS_LANDING,
     CTRL_TRANS_TAKEOFF,
 )
+from gesture_daemon.control.flight import FlightMachine, FlightPhase
 from gesture_daemon.control.pilot import ControlInputError
 from tests.control.timeline import RATE_HZ, Timeline, ToyDrone
 
@@ -515,3 +516,43 @@ def test_bad_inputs_are_typed_errors_and_time_never_runs_backwards() -> None:
     p.poll(5.0)
     d = p.poll(4.0)
     assert d.time_s == 5.0 and p.time_regressions == 1
+
+
+def test_a_slow_takeoff_is_not_abandoned_while_the_drone_is_taking_off() -> None:
+    drone = ToyDrone(takeoff_s=8.0)
+    tl = Timeline(drone=drone)
+    tl.run(1.3, "palm")
+    # Some firmware reports TRANS_TAKEOFF with the flying bit still clear: keep the bit high.
+    assert drone.ctrl_state == CTRL_TRANS_TAKEOFF
+    drone.follows_ref, drone.flying_bit = False, False
+    ds = tl.run(7.0, None)
+    assert all(d.takeoff_bit for d in ds) and not tl.events("takeoff_failed")
+
+
+def test_flight_machine_transitions_table() -> None:
+    fm = FlightMachine(takeoff_timeout_s=5.0)
+    landed = DroneStatus(False, CTRL_LANDED, 50.0, 0.0)
+    hovering = DroneStatus(True, CTRL_HOVERING, 50.0, 1.0)
+    assert not fm.takeoff_bit and fm.phase is FlightPhase.UNKNOWN
+    assert fm.request_takeoff(0.0) == [] and fm.request_land(0.0, "x") == []  # nothing before navdata
+    fm.on_status(landed, 0.0)
+    assert fm.phase is FlightPhase.LANDED and fm.request_land(0.1, "x") == []
+    fm.request_takeoff(0.2)
+    assert fm.phase is FlightPhase.TAKING_OFF and fm.takeoff_bit and not fm.steady
+    fm.on_status(DroneStatus(True, CTRL_TRANS_TAKEOFF, 50.0, 0.2), 0.5)
+    assert fm.phase is FlightPhase.TAKING_OFF
+    fm.on_status(hovering, 1.0)
+    assert fm.phase is FlightPhase.FLYING and fm.steady and fm.entered_flying_s == 1.0
+    assert fm.request_takeoff(1.1) == []
+    fm.request_land(1.2, "operator")
+    assert fm.phase is FlightPhase.LANDING and not fm.takeoff_bit
+    fm.on_status(hovering, 1.3)  # still airborne: the latch holds
+    assert fm.phase is FlightPhase.LANDING
+    fm.on_status(landed, 2.0)
+    assert fm.phase is FlightPhase.LANDED
+    fm.on_status(hovering, 3.0)  # someone else flew it: mirror
+    assert fm.phase is FlightPhase.FLYING and fm.takeoff_bit
+    fm.on_status(landed, 4.0)  # it came down by itself
+    assert fm.phase is FlightPhase.LANDED and not fm.takeoff_bit
+    events = [e.fields.get("reason") for e in fm.on_status(landed, 5.0)]
+    assert events == []

@@ -41,6 +41,7 @@ class ToyDrone:
     takeoff_s: float = 0.5
     landing_s: float = 0.5
     follows_ref: bool = True
+    flying_bit: bool | None = None  # forced flying bit, None = derived from the state
     flags: dict[str, bool] = field(default_factory=dict)
     _since: float = 0.0
 
@@ -62,7 +63,9 @@ class ToyDrone:
 
     def status(self) -> DroneStatus:
         return DroneStatus(
-            flying=self.ctrl_state not in (CTRL_LANDED, CTRL_DEFAULT, CTRL_INIT),
+            flying=self.ctrl_state not in (CTRL_LANDED, CTRL_DEFAULT, CTRL_INIT)
+            if self.flying_bit is None
+            else self.flying_bit,
             ctrl_state=self.ctrl_state,
             battery_pct=self.battery_pct,
             altitude_m=self.altitude_m,
