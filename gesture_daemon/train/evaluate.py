@@ -28,7 +28,6 @@ Definitions (also in cascades/README.md)
 from __future__ import annotations
 
 import csv
-import json
 import math
 import time
 from collections.abc import Callable, Iterable, Sequence
@@ -193,12 +192,12 @@ def load_dataset(data_dir: Path, labels: str | None = None) -> list[Sample]:
     if (data_dir / "annotations.csv").is_file():
         rules = parse_labels(labels) or parse_labels(HANDS_REAL_LABELS)
         return read_annotations_csv(data_dir, rules)
-    if (data_dir / "manifest.jsonl").is_file() or (data_dir / "manifest.json").is_file():
+    if (data_dir / "manifest.csv").is_file():
         return read_synth_manifest(data_dir)
     if any((data_dir / g / "info.dat").is_file() for g in GESTURES) or (data_dir / "info.dat").is_file():
         return read_info_folders(data_dir, parse_labels(labels))
     raise DatasetError(
-        f"{data_dir}: no annotations.csv, manifest.jsonl or info.dat found (see `gesture-daemon evaluate --help`)"
+        f"{data_dir}: no annotations.csv, manifest.csv or info.dat found (see `gesture-daemon evaluate --help`)"
     )
 
 
@@ -259,7 +258,8 @@ def _target(rules: Sequence[LabelRule], label: str, transform: str) -> str | Non
 
 
 def read_info_folders(data_dir: Path, rules: Sequence[LabelRule]) -> list[Sample]:
-    """A user's photographs: ``DIR/<gesture>/info.dat`` (or ``DIR/info.dat`` named by --labels) and bg.txt."""
+    """A user's photographs: ``DIR/<gesture>/info.dat`` (or ``DIR/info.dat`` named by --labels) and
+    gesture-free photographs listed in ``DIR/negatives/bg.txt`` or ``DIR/bg.txt``."""
     from gesture_daemon.synth.dataset import read_bg_txt, read_info_dat
 
     samples: list[Sample] = []
@@ -275,57 +275,51 @@ def read_info_folders(data_dir: Path, rules: Sequence[LabelRule]) -> list[Sample
             )
         parts.append((gesture, data_dir))
     for gesture, folder in parts:
-        for image_path, boxes in read_info_dat(folder / "info.dat"):
-            objects = tuple(Truth(gesture, as_box(b)) for b in boxes)
-            samples.append(Sample(Path(image_path), objects, source="user"))
-        bg = folder / "bg.txt"
+        for entry in read_info_dat(folder / "info.dat"):
+            objects = tuple(Truth(gesture, as_box(b)) for b in entry.boxes)
+            samples.append(Sample(entry.resolved, objects, source="user"))
+    for bg in (data_dir / "negatives" / "bg.txt", data_dir / "bg.txt"):
         if bg.is_file():
-            samples.extend(Sample(Path(p), (), source="user") for p in read_bg_txt(bg))
-    if (data_dir / "bg.txt").is_file() and not (data_dir / "info.dat").is_file():
-        samples.extend(Sample(Path(p), (), source="user") for p in read_bg_txt(data_dir / "bg.txt"))
+            samples.extend(Sample(p, (), source="user") for p in read_bg_txt(bg))
     return samples
 
 
 def read_synth_manifest(data_dir: Path) -> list[Sample]:
-    """A synth dataset: one manifest record per frame with the scene's conditions and truth."""
-    path = data_dir / "manifest.jsonl"
-    records: list[dict[str, Any]] = []
-    try:
-        if path.is_file():
-            for line in path.read_text(encoding="utf-8").splitlines():
-                if line.strip():
-                    records.append(json.loads(line))
-        else:
-            path = data_dir / "manifest.json"
-            loaded = json.loads(path.read_text(encoding="utf-8"))
-            records = loaded.get("frames", loaded) if isinstance(loaded, dict) else loaded
-    except (OSError, ValueError) as err:
-        raise DatasetError(f"{path}: {err}") from None
+    """A synth dataset (``gesture-daemon synth``): manifest.csv holds each frame's conditions and truth."""
+    from gesture_daemon.synth.dataset import read_manifest
+
+    path = data_dir / "manifest.csv"
     samples = []
-    for i, rec in enumerate(records):
+    for i, row in enumerate(read_manifest(path)):
         try:
-            samples.append(_synth_sample(data_dir, rec))
+            samples.append(_synth_sample(data_dir, row))
         except (KeyError, TypeError, ValueError) as err:
-            raise DatasetError(f"{path}: record {i + 1}: {err!r}") from None
+            raise DatasetError(f"{path}: row {i + 2}: {err}") from None
     return samples
 
 
-def _synth_sample(data_dir: Path, rec: dict[str, Any]) -> Sample:
-    gesture = rec.get("gesture") or NONE
-    if gesture not in LABELS:
-        raise ValueError(f"unknown gesture {gesture!r}")
-    box = rec.get("box")
+_LIGHTING = {"well_lit": "well", "well": "well", "dim": "dim"}
+
+
+def _synth_sample(data_dir: Path, row: dict[str, str]) -> Sample:
+    gesture = row.get("gesture") or NONE
+    if gesture not in GESTURES:
+        gesture = NONE  # "other" poses and empty scenes are gesture-free frames
     objects: tuple[Truth, ...] = ()
-    if gesture != NONE and box is not None:
-        objects = (Truth(gesture, as_box(box)),)
-    distance = rec.get("distance_m")
+    if gesture != NONE and row.get("box_w"):
+        box = as_box([row["box_x"], row["box_y"], row["box_w"], row["box_h"]])
+        objects = (Truth(gesture, box),)
+    lighting = row.get("lighting") or None
+    if lighting is not None and lighting not in _LIGHTING:
+        raise ValueError(f"unknown lighting {lighting!r}")
+    distance = row.get("distance_m")
     return Sample(
-        data_dir / str(rec.get("image") or rec["file"]),
+        data_dir / row["path"],
         objects,
-        lighting=rec.get("lighting"),
-        background=rec.get("background"),
-        distance_m=None if distance is None else float(distance),
-        session=str(rec.get("seed")) if rec.get("seed") is not None else None,
+        lighting=None if lighting is None else _LIGHTING[lighting],
+        background=row.get("background") or None,
+        distance_m=float(distance) if distance else None,
+        session=None,
         source="synth",
     )
 
