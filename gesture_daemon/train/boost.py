@@ -23,7 +23,9 @@ import math
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
+from typing import Any
 
+import cv2
 import numpy as np
 from numpy.typing import NDArray
 
@@ -42,6 +44,7 @@ __all__ = [
 ]
 
 NBINS = 256
+_saturate_u8: Any = cv2.add  # cv2.add(float32, 0.0, dtype=CV_8U): round and saturate in one pass
 _CHUNK = 64
 _EPS = 1e-12
 
@@ -59,38 +62,56 @@ class BinnedFeatures:
         return np.float32(np.float32(self.lo[feature]) + np.float32(b) / np.float32(self.scale[feature]))
 
 
-def _bin_chunk(pool: FeaturePool, si: SampleIntegrals, feats: NDArray[np.intp], out: BinnedFeatures) -> None:
-    v = pool.values(si, feats)
-    mean = v.mean(axis=1, dtype=np.float64)
-    sd = v.std(axis=1, dtype=np.float64)
-    vmin = v.min(axis=1).astype(np.float64)
-    vmax = v.max(axis=1).astype(np.float64)
-    lo = np.maximum(vmin, mean - 4 * sd)
-    hi = np.minimum(vmax, mean + 4 * sd)
+def _bin_block(
+    raw: NDArray[np.int32], vnf: NDArray[np.float32], stat_cols: NDArray[np.intp] | None
+) -> tuple[NDArray[np.uint8], NDArray[np.float32], NDArray[np.float32]]:
+    """Bins of one block of raw values: ``floor((raw * vnf - lo) * scale)`` clipped to 0..255."""
+    if stat_cols is None:
+        sub = raw.astype(np.float32) * vnf[None, :]
+    else:
+        sub = raw[:, stat_cols].astype(np.float32) * vnf[None, stat_cols]
+    mean = sub.mean(axis=1, dtype=np.float64)
+    sd = sub.std(axis=1, dtype=np.float64)
+    lo = np.maximum(sub.min(axis=1).astype(np.float64), mean - 4 * sd)
+    hi = np.minimum(sub.max(axis=1).astype(np.float64), mean + 4 * sd)
     span = hi - lo
     scale = np.where(span > 0, NBINS / np.where(span > 0, span, 1.0), 0.0).astype(np.float32)
     lo32 = lo.astype(np.float32)
-    v -= lo32[:, None]
-    v *= scale[:, None]
-    np.clip(v, 0, NBINS - 1, out=v)
-    out.bins[feats] = v.astype(np.uint8)
-    out.lo[feats] = lo32
-    out.scale[feats] = scale
+    u = np.multiply(raw, np.multiply.outer(scale, vnf), dtype=np.float32, casting="unsafe")
+    u -= (lo32 * scale + np.float32(0.5))[:, None]
+    bins = _saturate_u8(u, 0.0, dtype=cv2.CV_8U)  # saturating round: floor((v - lo) * scale) in 0..255
+    return np.asarray(bins, dtype=np.uint8).reshape(raw.shape), lo32, scale
 
 
-def bin_features(pool: FeaturePool, si: SampleIntegrals, workers: int = 1) -> BinnedFeatures:
-    """Quantise every feature of ``pool`` over the samples of ``si`` (the expensive per-stage step)."""
+def bin_features(
+    pool: FeaturePool, si: SampleIntegrals, workers: int = 1, stat_samples: int = 1024
+) -> BinnedFeatures:
+    """Quantise every feature of ``pool`` over the samples of ``si`` (the expensive per-stage step).
+
+    The bin range (mean +- 4 sd, clipped to the observed min/max) is estimated from up to
+    ``stat_samples`` evenly spaced samples; min and max use all of them.
+    """
     f = len(pool)
     out = BinnedFeatures(
         np.empty((f, si.n), dtype=np.uint8), np.zeros(f, dtype=np.float32), np.zeros(f, dtype=np.float32)
     )
-    chunks = [np.arange(s, min(s + _CHUNK, f), dtype=np.intp) for s in range(0, f, _CHUNK)]
+    stat_cols = None if si.n <= stat_samples else np.linspace(0, si.n - 1, stat_samples).astype(np.intp)
+
+    def work(item: tuple[NDArray[np.intp], NDArray[np.int32]]) -> None:
+        idx, raw = item
+        b, lo, sc = _bin_block(raw, si.vnf, stat_cols)
+        out.bins[idx] = b
+        out.lo[idx] = lo
+        out.scale[idx] = sc
+
+    blocks = pool.raw_blocks(si)
     if workers > 1:
         with ThreadPoolExecutor(max_workers=workers) as ex:
-            list(ex.map(lambda c: _bin_chunk(pool, si, c, out), chunks))
+            for _ in ex.map(work, blocks):
+                pass
     else:
-        for c in chunks:
-            _bin_chunk(pool, si, c, out)
+        for item in blocks:
+            work(item)
     return out
 
 

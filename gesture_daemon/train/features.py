@@ -35,40 +35,53 @@ class FeatureMode(StrEnum):
 Rect = tuple[int, int, int, int, int]  # x, y, w, h, integer weight
 
 
+def _upright_rects(t: int, dx: int, dy: int) -> tuple[list[Rect], int, int]:
+    """Upright template ``t`` (0..7) anchored at (0, 0): its rects and its total width and height."""
+    if t == 0:
+        return [(0, 0, 2 * dx, dy, -1), (dx, 0, dx, dy, 2)], 2 * dx, dy
+    if t == 1:
+        return [(0, 0, dx, 2 * dy, -1), (0, dy, dx, dy, 2)], dx, 2 * dy
+    if t == 2:
+        return [(0, 0, 3 * dx, dy, -1), (dx, 0, dx, dy, 3)], 3 * dx, dy
+    if t == 3:
+        return [(0, 0, dx, 3 * dy, -1), (0, dy, dx, dy, 3)], dx, 3 * dy
+    if t == 4:
+        return [(0, 0, 4 * dx, dy, -1), (dx, 0, 2 * dx, dy, 2)], 4 * dx, dy
+    if t == 5:
+        return [(0, 0, dx, 4 * dy, -1), (0, dy, dx, 2 * dy, 2)], dx, 4 * dy
+    if t == 6:
+        return [(0, 0, 2 * dx, 2 * dy, -1), (0, 0, dx, dy, 2), (dx, dy, dx, dy, 2)], 2 * dx, 2 * dy
+    if t == 7:
+        return [(0, 0, 3 * dx, 3 * dy, -1), (dx, dy, dx, dy, 9)], 3 * dx, 3 * dy
+    raise ValueError(f"no upright template {t}")
+
+
+_UPRIGHT_BASIC = (0, 1, 2, 3, 6)
+_UPRIGHT_CORE = (0, 1, 2, 3, 4, 5, 6, 7)
+
+
 def _templates(
     x: int, y: int, dx: int, dy: int, w: int, h: int, mode: FeatureMode
-) -> Iterator[tuple[bool, list[Rect]]]:
+) -> Iterator[tuple[int, bool, list[Rect]]]:
     """The features anchored at (x, y) with unit size (dx, dy), in traincascade's order."""
-    if x + 2 * dx <= w and y + dy <= h:
-        yield False, [(x, y, 2 * dx, dy, -1), (x + dx, y, dx, dy, 2)]
-    if x + dx <= w and y + 2 * dy <= h:
-        yield False, [(x, y, dx, 2 * dy, -1), (x, y + dy, dx, dy, 2)]
-    if x + 3 * dx <= w and y + dy <= h:
-        yield False, [(x, y, 3 * dx, dy, -1), (x + dx, y, dx, dy, 3)]
-    if x + dx <= w and y + 3 * dy <= h:
-        yield False, [(x, y, dx, 3 * dy, -1), (x, y + dy, dx, dy, 3)]
-    if mode != FeatureMode.BASIC:
-        if x + 4 * dx <= w and y + dy <= h:
-            yield False, [(x, y, 4 * dx, dy, -1), (x + dx, y, 2 * dx, dy, 2)]
-        if x + dx <= w and y + 4 * dy <= h:
-            yield False, [(x, y, dx, 4 * dy, -1), (x, y + dy, dx, 2 * dy, 2)]
-    if x + 2 * dx <= w and y + 2 * dy <= h:
-        yield False, [(x, y, 2 * dx, 2 * dy, -1), (x, y, dx, dy, 2), (x + dx, y + dy, dx, dy, 2)]
-    if mode != FeatureMode.BASIC and x + 3 * dx <= w and y + 3 * dy <= h:
-        yield False, [(x, y, 3 * dx, 3 * dy, -1), (x + dx, y + dy, dx, dy, 9)]
+    upright = _UPRIGHT_BASIC if mode == FeatureMode.BASIC else _UPRIGHT_CORE
+    for t in upright:
+        rects, sw, sh = _upright_rects(t, dx, dy)
+        if x + sw <= w and y + sh <= h:
+            yield t, False, [(x + rx, y + ry, rw, rh, wt) for rx, ry, rw, rh, wt in rects]
     if mode == FeatureMode.ALL:
         if x + 2 * dx <= w and y + 2 * dx + dy <= h and x - dy >= 0:
-            yield True, [(x, y, 2 * dx, dy, -1), (x, y, dx, dy, 2)]
+            yield 8, True, [(x, y, 2 * dx, dy, -1), (x, y, dx, dy, 2)]
         if x + dx <= w and y + dx + 2 * dy <= h and x - 2 * dy >= 0:
-            yield True, [(x, y, dx, 2 * dy, -1), (x, y, dx, dy, 2)]
+            yield 9, True, [(x, y, dx, 2 * dy, -1), (x, y, dx, dy, 2)]
         if x + 3 * dx <= w and y + 3 * dx + dy <= h and x - dy >= 0:
-            yield True, [(x, y, 3 * dx, dy, -1), (x + dx, y + dx, dx, dy, 3)]
+            yield 10, True, [(x, y, 3 * dx, dy, -1), (x + dx, y + dx, dx, dy, 3)]
         if x + dx <= w and y + dx + 3 * dy <= h and x - 3 * dy >= 0:
-            yield True, [(x, y, dx, 3 * dy, -1), (x - dy, y + dy, dx, dy, 3)]
+            yield 11, True, [(x, y, dx, 3 * dy, -1), (x - dy, y + dy, dx, dy, 3)]
         if x + 4 * dx <= w and y + 4 * dx + dy <= h and x - dy >= 0:
-            yield True, [(x, y, 4 * dx, dy, -1), (x + dx, y + dx, 2 * dx, dy, 2)]
+            yield 12, True, [(x, y, 4 * dx, dy, -1), (x + dx, y + dx, 2 * dx, dy, 2)]
         if x + dx <= w and y + dx + 4 * dy <= h and x - 4 * dy >= 0:
-            yield True, [(x, y, dx, 4 * dy, -1), (x - dy, y + dy, dx, 2 * dy, 2)]
+            yield 13, True, [(x, y, dx, 4 * dy, -1), (x - dy, y + dy, dx, 2 * dy, 2)]
 
 
 @dataclass(frozen=True)
@@ -131,13 +144,27 @@ class FeaturePool:
         stride = width + 1
         rects: list[list[Rect]] = []
         tilted: list[bool] = []
+        groups: dict[tuple[int, int, int], dict[tuple[int, int], int]] = {}
         for x in range(width):
             for y in range(height):
                 for dx in range(1, width + 1):
                     for dy in range(1, height + 1):
-                        for t, rs in _templates(x, y, dx, dy, width, height, self.mode):
+                        for tid, t, rs in _templates(x, y, dx, dy, width, height, self.mode):
+                            if not t:
+                                groups.setdefault((tid, dx, dy), {})[(y, x)] = len(rects)
                             rects.append(rs)
                             tilted.append(t)
+        # upright features of one (template, dx, dy) cover a full grid of anchors: evaluated by slicing
+        self._groups: list[tuple[int, int, int, NDArray[np.intp]]] = []
+        for (tid, dx, dy), cells in groups.items():
+            _, sw, sh = _upright_rects(tid, dx, dy)
+            ny, nx = height - sh + 1, width - sw + 1
+            grid = np.full((ny, nx), -1, dtype=np.intp)
+            for (yy, xx), idx in cells.items():
+                grid[yy, xx] = idx
+            if (grid < 0).any():
+                raise AssertionError("feature grid with holes")
+            self._groups.append((tid, dx, dy, grid))
         self.rects = rects
         self.tilted = np.array(tilted, dtype=bool)
         corners: list[dict[int, int]] = []
@@ -195,6 +222,12 @@ class FeaturePool:
 
     def values(self, si: SampleIntegrals, features: NDArray[np.intp]) -> NDArray[np.float32]:
         """Normalised values of ``features`` for every sample: (len(features), N) float32."""
+        out = self.raw_values(si, features).astype(np.float32)
+        out *= si.vnf[None, :]
+        return out
+
+    def raw_values(self, si: SampleIntegrals, features: NDArray[np.intp]) -> NDArray[np.int32]:
+        """Raw integer values of ``features`` for every sample: (len(features), N) int32."""
         features = np.asarray(features, dtype=np.intp)
         k = int(self.ncorners[features].max()) if features.size else 0
         pos = self.pos[features, :k]
@@ -202,9 +235,59 @@ class FeaturePool:
         acc = np.zeros((features.size, si.n), dtype=np.int32)
         for j in range(k):
             acc += coef[:, j, None] * si.rows[pos[:, j]]
-        out = acc.astype(np.float32)
-        out *= si.vnf[None, :]
-        return out
+        return acc
+
+    def value_blocks(self, si: SampleIntegrals) -> Iterator[tuple[NDArray[np.intp], NDArray[np.float32]]]:
+        """Every feature's normalised values, in blocks ``(pool indices, values (k, N) float32)``."""
+        for idx, raw in self.raw_blocks(si):
+            out = raw.astype(np.float32)
+            out *= si.vnf[None, :]
+            yield idx, out
+
+    def raw_blocks(self, si: SampleIntegrals) -> Iterator[tuple[NDArray[np.intp], NDArray[np.int32]]]:
+        """Every feature's raw (unnormalised, exact int32) values, in blocks ``(pool indices, (k, N))``.
+
+        Upright features come from slices of per-height row differences D_h[y] = S[y + h] - S[y],
+        so a rectangle sum is D_h[y][x + w] - D_h[y][x] for a whole grid of anchors at once; tilted
+        features come from corner gathers. Both give the same exact integers as ``values``.
+        """
+        h1, w1 = self.height + 1, self.width + 1
+        s = si.rows[: h1 * w1].reshape(h1, w1, si.n)
+        diffs: dict[int, NDArray[np.int32]] = {}
+
+        def d(hh: int) -> NDArray[np.int32]:
+            arr = diffs.get(hh)
+            if arr is None:
+                arr = s[hh:] - s[:-hh]
+                diffs[hh] = arr
+            return arr
+
+        for tid, dx, dy, grid in self._groups:
+            rects, _, _ = _upright_rects(tid, dx, dy)
+            ny, nx = grid.shape
+            acc = np.empty((ny, nx, si.n), dtype=np.int32)
+            tmp = np.empty_like(acc)
+            for k, (rx, ry, rw, rh, wt) in enumerate(rects):
+                dh = d(rh)
+                target = acc if k == 0 else tmp
+                np.subtract(
+                    dh[ry : ry + ny, rx + rw : rx + rw + nx], dh[ry : ry + ny, rx : rx + nx], out=target
+                )
+                if k == 0:
+                    if wt != 1:
+                        acc *= wt
+                elif wt == 1:
+                    acc += tmp
+                elif wt == -1:
+                    acc -= tmp
+                else:
+                    tmp *= wt
+                    acc += tmp
+            yield grid.ravel(), acc.reshape(ny * nx, si.n)
+        tilted = np.flatnonzero(self.tilted)
+        for start in range(0, tilted.size, 64):
+            idx = tilted[start : start + 64]
+            yield idx, self.raw_values(si, idx)
 
     def value(self, si: SampleIntegrals, feature: int) -> NDArray[np.float32]:
         """Normalised values of one feature for every sample."""
