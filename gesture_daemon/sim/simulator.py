@@ -50,6 +50,7 @@ from gesture_daemon.sim.navdata_server import NavdataServer
 from gesture_daemon.sim.scenario import Scenario, ScenarioClock
 from gesture_daemon.sim.video_encoder import VideoMode, mode_for_codec
 from gesture_daemon.sim.video_server import CameraView, FrameSource, VideoServer
+from gesture_daemon.synth.live import OperatorCamera
 
 TICK_HZ = 200
 MAX_STEPS_PER_TICK = 40  # after a long stall, do not replay more than 0.2 s of physics at once
@@ -93,13 +94,6 @@ class SimPorts:
 
 
 def _default_camera_factory(seed: int) -> Callable[[int, int], FrameSource]:
-    try:
-        from gesture_daemon.synth.live import OperatorCamera
-    except ModuleNotFoundError:  # TEMPORARY until synth/live.py lands
-        from gesture_daemon.sim.video_server import PlainCamera
-
-        return PlainCamera
-
     def make(width: int, height: int) -> FrameSource:
         return OperatorCamera(width, height, seed)
 

@@ -32,7 +32,9 @@ from gesture_daemon.sim.video_encoder import EncodedFrame, H264Encoder, VideoMod
 FPS = 30
 GOP = 15
 WRITE_BUFFER_LIMIT = 512 * 1024
-HALF_FOV_DEG = 40.0  # the operator leaves the picture beyond this bearing (92° diagonal, 16:9)
+HALF_FOV_DEG = 40.0
+SCENARIO_TO_SYNTH_LIGHTING = {"well": "well_lit", "dim": "dim"}
+"""Scenario files say ``well``/``dim``; the renderer calls them ``well_lit``/``dim``."""  # the operator leaves the picture beyond this bearing (92° diagonal, 16:9)
 
 
 class FrameSource(Protocol):
@@ -41,22 +43,6 @@ class FrameSource(Protocol):
     def frame(
         self, gesture: str, lighting: str, background: str, distance_m: float, t_s: float
     ) -> npt.NDArray[np.uint8]: ...
-
-
-class PlainCamera:
-    """TEMPORARY stand-in until synth/live.py lands: a grey picture with a bright square."""
-
-    def __init__(self, width: int, height: int) -> None:
-        self.width, self.height = width, height
-
-    def frame(
-        self, gesture: str, lighting: str, background: str, distance_m: float, t_s: float
-    ) -> npt.NDArray[np.uint8]:
-        img = np.full((self.height, self.width, 3), 90 if lighting == "dim" else 160, np.uint8)
-        side = int(max(4, min(self.height, 70 / max(distance_m, 0.1))))
-        if gesture != "none":
-            img[10 : 10 + side, 10 : 10 + side] = 250
-        return img
 
 
 @dataclass(frozen=True)
@@ -254,5 +240,6 @@ def _render_and_encode(
     camera: FrameSource, encoder: H264Encoder, gesture: str, view: CameraView, t_s: float, force_idr: bool
 ) -> EncodedFrame:
     distance = view.distance_m if math.isfinite(view.distance_m) and view.distance_m > 0.05 else 0.05
-    image = camera.frame(gesture, view.lighting, view.background, distance, t_s)
+    lighting = SCENARIO_TO_SYNTH_LIGHTING.get(view.lighting, view.lighting)
+    image = camera.frame(gesture, lighting, view.background, distance, t_s)
     return encoder.encode(image, force_idr=force_idr)

@@ -181,9 +181,9 @@ class VideoClient:
             if not self._seen_idr:
                 continue
             try:
-                for pkt in self._codec.parse(f.payload):
-                    for picture in self._codec.decode(pkt):
-                        out.append(picture.to_ndarray(format="bgr24"))
+                # One PaVE frame is one access unit: decode it whole, no parser delay.
+                for picture in self._codec.decode(av.Packet(f.payload)):
+                    out.append(picture.to_ndarray(format="bgr24"))
             except av.error.FFmpegError:
                 self.decode_errors += 1
         self.decoded.extend(out)
