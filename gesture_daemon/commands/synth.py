@@ -110,7 +110,7 @@ def run(args: argparse.Namespace) -> int:
         f"to {out} in {elapsed:.1f} s"
     )
     if args.preview is not None:
-        write_contact_sheet(args.preview, seed=args.seed, size=size)
+        write_contact_sheet(args.preview, seed=args.seed, size=size, conditions=conditions)
         log.info("synth_preview_written", path=str(args.preview))
         print(f"contact sheet: {args.preview}")
     return 0

@@ -80,11 +80,15 @@ def contact_sheet(
 
 
 def write_contact_sheet(
-    path: Path | str, seed: int = 0, size: tuple[int, int] = (640, 360), cell_width: int = 200
+    path: Path | str,
+    seed: int = 0,
+    size: tuple[int, int] = (640, 360),
+    cell_width: int = 200,
+    conditions: Sequence[Condition] = ALL_CONDITIONS,
 ) -> Path:
     """Render :func:`contact_sheet` and save it as PNG (maximum compression)."""
     p = Path(path)
-    sheet = contact_sheet(seed=seed, size=size, cell_width=cell_width)
+    sheet = contact_sheet(seed=seed, size=size, cell_width=cell_width, conditions=conditions)
     if not cv2.imwrite(str(p), sheet, [cv2.IMWRITE_PNG_COMPRESSION, 9]):
         raise UserInputError(f"cannot write the contact sheet to {p}")
     return p

@@ -811,13 +811,14 @@ def _camera(
     crf = int(rng.integers(22, 33))
     sig = expose(linear, light)
     noise = rng.standard_normal((h, w, 3), dtype=np.float32)
-    chroma = rng.standard_normal((h // 2, w // 2, 1), dtype=np.float32)
+    blotch = rng.standard_normal((h // 2, w // 2, 3), dtype=np.float32)
     if not spec.degrade:
         return tone(sig, light.gamma), _CamParams(0.0, 0.0, 0.0, 0)
-    # sensor noise: read noise plus shot noise, in the linear domain before the tone curve
+    # sensor noise: read noise plus shot noise, in the linear domain before the tone curve; the
+    # half-resolution part stands for demosaicing and denoising blotches, which survive H.264
     sd = np.float32(light.noise_sigma / 255.0) * np.sqrt(np.float32(0.35) + np.clip(sig, 0.0, 1.0) * 0.65)
-    chroma_up = np.repeat(np.repeat(chroma, 2, axis=0), 2, axis=1)
-    sig = sig + sd * (noise * np.float32(0.8) + chroma_up * np.float32(0.45))
+    blotch_up = np.repeat(np.repeat(blotch, 2, axis=0), 2, axis=1)
+    sig = sig + sd * (noise * np.float32(0.6) + blotch_up * np.float32(0.6))
     img = tone(sig, light.gamma)
     img = _motion_blur(img, motion, angle)
     if defocus > 0.05:

@@ -55,7 +55,7 @@ def draw_lighting(kind: str, rng: np.random.Generator) -> LightParams:
     if kind == "well_lit":
         exposure = float(rng.uniform(0.92, 1.15))
         gamma = float(rng.uniform(0.85, 1.05))
-        noise = float(rng.uniform(1.0, 2.6))
+        noise = float(rng.uniform(1.2, 3.0))
         cast = float(rng.uniform(-0.06, 0.06))
         tint = float(rng.uniform(-0.03, 0.03))
         ambient = float(rng.uniform(0.35, 0.5))
@@ -63,7 +63,7 @@ def draw_lighting(kind: str, rng: np.random.Generator) -> LightParams:
     elif kind == "dim":
         exposure = float(rng.uniform(0.22, 0.42))
         gamma = float(rng.uniform(1.05, 1.3))
-        noise = float(rng.uniform(4.5, 8.5))
+        noise = float(rng.uniform(15.0, 25.0))
         cast = float(rng.uniform(0.04, 0.2))  # dim rooms are mostly warm (tungsten) or dusk-blue
         if rng.uniform() < 0.3:
             cast = -cast

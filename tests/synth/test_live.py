@@ -1,0 +1,66 @@
+"""The live operator camera used by the simulator."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from gesture_daemon.synth import camera
+from gesture_daemon.synth.live import OperatorCamera
+from gesture_daemon.synth.render import SceneSpecError
+
+
+def test_frames_are_deterministic_and_move_with_time() -> None:
+    a = OperatorCamera(seed=4)
+    b = OperatorCamera(seed=4)
+    f1 = a.frame("palm", "well_lit", "clear", 1.0, 0.5)
+    assert f1.shape == (360, 640, 3) and f1.dtype == np.uint8
+    assert (f1 == b.frame("palm", "well_lit", "clear", 1.0, 0.5)).all()
+    f2 = a.frame("palm", "well_lit", "clear", 1.0, 1.3)
+    assert not (f1 == f2).all()
+
+
+def test_box_follows_the_camera_model_and_gesture() -> None:
+    cam = OperatorCamera(seed=1)
+    heights = {}
+    for d in (0.5, 1.0, 2.0):
+        lf = cam.render("v_shape", "well_lit", "clear", d, 0.0)
+        assert lf.box is not None
+        heights[d] = lf.box[3]
+        assert lf.box[3] == pytest.approx(camera.hand_height_px(d), rel=0.12)
+    assert heights[0.5] > heights[1.0] > heights[2.0]
+    assert cam.render("none", "well_lit", "clear", 1.0, 0.0).box is None
+    assert cam.render(None, "well_lit", "clear", 1.0, 0.0).box is None
+    assert cam.render("thumbs_up", "well_lit", "clear", 1.0, 0.0).box is None
+
+
+def test_hand_is_drawn_where_the_box_says() -> None:
+    cam = OperatorCamera(seed=2)
+    empty = cam.frame("none", "well_lit", "clear", 0.7, 0.0).astype(np.int16)
+    lf = cam.render("fist", "well_lit", "clear", 0.7, 0.0)
+    assert lf.box is not None
+    x, y, w, h = lf.box
+    diff = np.abs(lf.image.astype(np.int16) - empty).max(axis=2) > 25
+    inside = diff[y : y + h, x : x + w].mean()
+    above = diff[: max(0, y - 3)].mean()
+    assert inside > 0.5 and above < 0.01
+
+
+def test_dim_frames_are_darker() -> None:
+    cam = OperatorCamera(seed=3)
+    lit = cam.frame("palm", "well_lit", "cluttered", 1.0, 0.0)
+    dim = cam.frame("palm", "dim", "cluttered", 1.0, 0.0)
+    assert dim.mean() < 0.6 * lit.mean()
+
+
+def test_bad_arguments() -> None:
+    cam = OperatorCamera()
+    with pytest.raises(SceneSpecError):
+        cam.frame("wave", "well_lit", "clear", 1.0, 0.0)
+    with pytest.raises(SceneSpecError):
+        cam.frame("palm", "sunny", "clear", 1.0, 0.0)
+    with pytest.raises(SceneSpecError):
+        OperatorCamera(width=641)
+    # distances outside the plausible range are clamped, never an error
+    assert cam.frame("palm", "well_lit", "clear", float("inf"), 0.0).shape == (360, 640, 3)
+    assert cam.frame("palm", "well_lit", "clear", 0.01, float("nan")).shape == (360, 640, 3)
