@@ -15,6 +15,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass
 from enum import StrEnum
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -84,6 +85,60 @@ def _templates(
             yield 13, True, [(x, y, dx, 4 * dy, -1), (x - dy, y + dy, dx, 2 * dy, 2)]
 
 
+def _template_arrays(
+    tid: int,
+    x: NDArray[np.int64],
+    y: NDArray[np.int64],
+    dx: NDArray[np.int64],
+    dy: NDArray[np.int64],
+    w: int,
+    h: int,
+) -> tuple[NDArray[np.bool_], NDArray[np.int64]]:
+    """Which anchors template ``tid`` fits at, and its rects (N, 3, 5) there (unused rects all zero)."""
+    z = np.zeros_like(x)
+    rs: list[tuple[Any, ...]]
+    if tid < 8:
+        rects, sw, sh = _upright_rects(tid, dx, dy)  # type: ignore[arg-type]  # works on arrays too
+        ok = (x + sw <= w) & (y + sh <= h)
+        rs = [(x + rx, y + ry, rw, rh, wt) for rx, ry, rw, rh, wt in rects]
+    elif tid == 8:
+        ok = (x + 2 * dx <= w) & (y + 2 * dx + dy <= h) & (x - dy >= 0)
+        rs = [(x, y, 2 * dx, dy, -1), (x, y, dx, dy, 2)]
+    elif tid == 9:
+        ok = (x + dx <= w) & (y + dx + 2 * dy <= h) & (x - 2 * dy >= 0)
+        rs = [(x, y, dx, 2 * dy, -1), (x, y, dx, dy, 2)]
+    elif tid == 10:
+        ok = (x + 3 * dx <= w) & (y + 3 * dx + dy <= h) & (x - dy >= 0)
+        rs = [(x, y, 3 * dx, dy, -1), (x + dx, y + dx, dx, dy, 3)]
+    elif tid == 11:
+        ok = (x + dx <= w) & (y + dx + 3 * dy <= h) & (x - 3 * dy >= 0)
+        rs = [(x, y, dx, 3 * dy, -1), (x - dy, y + dy, dx, dy, 3)]
+    elif tid == 12:
+        ok = (x + 4 * dx <= w) & (y + 4 * dx + dy <= h) & (x - dy >= 0)
+        rs = [(x, y, 4 * dx, dy, -1), (x + dx, y + dx, 2 * dx, dy, 2)]
+    elif tid == 13:
+        ok = (x + dx <= w) & (y + dx + 4 * dy <= h) & (x - 4 * dy >= 0)
+        rs = [(x, y, dx, 4 * dy, -1), (x - dy, y + dy, dx, 2 * dy, 2)]
+    else:
+        raise ValueError(f"no template {tid}")
+    out = np.zeros((x.size, 3, 5), dtype=np.int64)
+    for k, rect in enumerate(rs):
+        for f, val in enumerate(rect):
+            out[:, k, f] = val + z
+    return np.asarray(ok), out
+
+
+def _unit_sizes(
+    tids: NDArray[np.int64], rects: NDArray[np.int64]
+) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """(dx, dy) of upright features from their second rect (which is always one unit cell wide/high,
+    except the double-width/height middle of haar_x4/y4)."""
+    w1, h1 = rects[:, 1, 2], rects[:, 1, 3]
+    dx = np.where(tids == 4, w1 // 2, w1)
+    dy = np.where(tids == 5, h1 // 2, h1)
+    return dx, dy
+
+
 @dataclass(frozen=True)
 class SampleIntegrals:
     """Integral images of N training windows, transposed: row p holds corner p of every sample.
@@ -140,79 +195,87 @@ class FeaturePool:
         self.height = height
         self.mode = FeatureMode(mode)
         self.tilted_needed = self.mode == FeatureMode.ALL
-        p = (height + 1) * (width + 1)
-        stride = width + 1
-        rects: list[list[Rect]] = []
-        tilted: list[bool] = []
-        groups: dict[tuple[int, int, int], dict[tuple[int, int], int]] = {}
-        for x in range(width):
-            for y in range(height):
-                for dx in range(1, width + 1):
-                    for dy in range(1, height + 1):
-                        for tid, t, rs in _templates(x, y, dx, dy, width, height, self.mode):
-                            if not t:
-                                groups.setdefault((tid, dx, dy), {})[(y, x)] = len(rects)
-                            rects.append(rs)
-                            tilted.append(t)
+        grid_axes = np.meshgrid(
+            np.arange(width),
+            np.arange(height),
+            np.arange(1, width + 1),
+            np.arange(1, height + 1),
+            indexing="ij",
+        )
+        x, y, dx, dy = (a.ravel().astype(np.int64) for a in grid_axes)  # x-major, like traincascade's loops
+        upright = _UPRIGHT_BASIC if self.mode == FeatureMode.BASIC else _UPRIGHT_CORE
+        order = list(upright) + ([8, 9, 10, 11, 12, 13] if self.mode == FeatureMode.ALL else [])
+        keys, rect_parts, tids = [], [], []
+        for rank, tid in enumerate(order):
+            ok, rects = _template_arrays(tid, x, y, dx, dy, width, height)
+            sel = np.flatnonzero(ok)
+            keys.append(sel * len(order) + rank)
+            rect_parts.append(rects[sel])
+            tids.append(np.full(sel.size, tid, dtype=np.int64))
+        perm = np.argsort(np.concatenate(keys), kind="stable")
+        self.rect_arr = np.concatenate(rect_parts)[perm]  # (F, 3, 5): x y w h weight, weight 0 = unused
+        self.template = np.concatenate(tids)[perm]
+        self.tilted = self.template >= 8
+        fx = self.rect_arr[:, 0, 0].copy()
+        fy = self.rect_arr[:, 0, 1].copy()
         # upright features of one (template, dx, dy) cover a full grid of anchors: evaluated by slicing
         self._groups: list[tuple[int, int, int, NDArray[np.intp]]] = []
-        for (tid, dx, dy), cells in groups.items():
-            _, sw, sh = _upright_rects(tid, dx, dy)
+        up = np.flatnonzero(~self.tilted)
+        unit_dx, unit_dy = _unit_sizes(self.template[up], self.rect_arr[up])
+        gkey = (self.template[up] * (width + 1) + unit_dx) * (height + 1) + unit_dy
+        gorder = np.argsort(gkey, kind="stable")
+        bounds = np.flatnonzero(np.diff(gkey[gorder])) + 1
+        for members in np.split(up[gorder], bounds):
+            tid = int(self.template[members[0]])
+            udx1, udy1 = (
+                int(v[0]) for v in _unit_sizes(self.template[members[:1]], self.rect_arr[members[:1]])
+            )
+            _, sw, sh = _upright_rects(tid, udx1, udy1)
             ny, nx = height - sh + 1, width - sw + 1
             grid = np.full((ny, nx), -1, dtype=np.intp)
-            for (yy, xx), idx in cells.items():
-                grid[yy, xx] = idx
-            if (grid < 0).any():
+            grid[fy[members], fx[members]] = members
+            if (grid < 0).any() or members.size != ny * nx:
                 raise AssertionError("feature grid with holes")
-            self._groups.append((tid, dx, dy, grid))
-        self.rects = rects
-        self.tilted = np.array(tilted, dtype=bool)
-        corners: list[dict[int, int]] = []
-        for rs, t in zip(rects, tilted, strict=True):
-            acc: dict[int, int] = {}
-            for x, y, w, h, wt in rs:
-                if t:
-                    pts = (
-                        (x, y, 1),
-                        (x - h, y + h, -1),
-                        (x + w, y + w, -1),
-                        (x + w - h, y + w + h, 1),
-                    )
-                    base = p
-                else:
-                    pts = ((x, y, 1), (x + w, y, -1), (x, y + h, -1), (x + w, y + h, 1))
-                    base = 0
-                for cx, cy, sign in pts:
-                    key = base + cy * stride + cx
-                    acc[key] = acc.get(key, 0) + sign * wt
-            corners.append({k: v for k, v in acc.items() if v != 0})
-        self._kmax = max(len(c) for c in corners)
-        self.pos = np.zeros((len(corners), self._kmax), dtype=np.intp)
-        self.coef = np.zeros((len(corners), self._kmax), dtype=np.int32)
-        self.ncorners = np.zeros(len(corners), dtype=np.intp)
-        for i, c in enumerate(corners):
-            items = sorted(c.items())
-            self.ncorners[i] = len(items)
-            for k, (key, val) in enumerate(items):
-                self.pos[i, k] = key
-                self.coef[i, k] = val
-        # groups of consecutive features with the same corner count, for unpadded evaluation
-        self._lookup = {self._key(i): i for i in range(len(rects))}
+            self._groups.append((tid, udx1, udy1, grid))
+        self._groups.sort(key=lambda g: int(g[3].flat[0]))
+        # corners for gathers: 4 per rect, tilted corners read the tilted rows (offset P)
+        p = (height + 1) * (width + 1)
+        stride = width + 1
+        r = self.rect_arr
+        rx, ry, rw, rh, wt = (r[:, :, k] for k in range(5))
+        t = self.tilted[:, None]
+        cx = np.stack(
+            [rx, np.where(t, rx - rh, rx + rw), np.where(t, rx + rw, rx), np.where(t, rx + rw - rh, rx + rw)],
+            -1,
+        )
+        cy = np.stack(
+            [ry, np.where(t, ry + rh, ry), np.where(t, ry + rw, ry + rh), np.where(t, ry + rw + rh, ry + rh)],
+            -1,
+        )
+        sign = np.array([1, -1, -1, 1])
+        pos = cy * stride + cx + np.where(t, p, 0)[:, :, None]
+        coef = wt[:, :, None] * sign[None, None, :]
+        pos = np.where(coef != 0, pos, 0)
+        self.pos = pos.reshape(len(r), 12).astype(np.intp)
+        self.coef = coef.reshape(len(r), 12).astype(np.int32)
+        self._lookup: dict[tuple[bool, tuple[Rect, ...]], int] | None = None
 
     def __len__(self) -> int:
-        return len(self.rects)
+        return int(self.rect_arr.shape[0])
 
-    def _key(self, i: int) -> tuple[bool, tuple[Rect, ...]]:
-        return bool(self.tilted[i]), tuple(self.rects[i])
+    def _rects(self, i: int) -> tuple[Rect, ...]:
+        return tuple((int(a), int(b), int(c), int(d), int(e)) for a, b, c, d, e in self.rect_arr[i] if e != 0)
 
     def haar_feature(self, i: int) -> HaarFeature:
         """Feature ``i`` as the cascade model stores it."""
         return HaarFeature(
-            tuple(HaarRect(x, y, w, h, float(wt)) for x, y, w, h, wt in self.rects[i]), bool(self.tilted[i])
+            tuple(HaarRect(x, y, w, h, float(wt)) for x, y, w, h, wt in self._rects(i)), bool(self.tilted[i])
         )
 
     def index_of(self, feature: HaarFeature) -> int | None:
         """The pool index of a cascade feature, or None if it is not one of this pool's features."""
+        if self._lookup is None:
+            self._lookup = {(bool(self.tilted[i]), self._rects(i)): i for i in range(len(self))}
         rects: list[Rect] = []
         for r in feature.rects:
             if r.weight != int(r.weight):
@@ -229,11 +292,10 @@ class FeaturePool:
     def raw_values(self, si: SampleIntegrals, features: NDArray[np.intp]) -> NDArray[np.int32]:
         """Raw integer values of ``features`` for every sample: (len(features), N) int32."""
         features = np.asarray(features, dtype=np.intp)
-        k = int(self.ncorners[features].max()) if features.size else 0
-        pos = self.pos[features, :k]
-        coef = self.coef[features, :k]
+        pos = self.pos[features]
+        coef = self.coef[features]
         acc = np.zeros((features.size, si.n), dtype=np.int32)
-        for j in range(k):
+        for j in np.flatnonzero((coef != 0).any(axis=0)):
             acc += coef[:, j, None] * si.rows[pos[:, j]]
         return acc
 
