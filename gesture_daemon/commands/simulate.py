@@ -71,7 +71,7 @@ async def _main(
 
 def run(args: argparse.Namespace) -> int:
     settings = _settings(args)
-    configure_logging(settings.logging.level, settings.logging.format)
     scenario = load_scenario(args.scenario) if args.scenario else None
     ports = SimPorts.parse(args.ports) if args.ports else None
+    configure_logging(settings.logging.level, settings.logging.format)  # only once the input is good
     return asyncio.run(_main(settings, scenario, ports, args.exit_at_end))

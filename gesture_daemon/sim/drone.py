@@ -393,8 +393,11 @@ class SimDrone:
         low = self.model.state.battery_pct < BATTERY_LOW_PCT
         if low != self._battery_low:
             self._battery_low = low
-            self.events.emit("sim_battery_low" if low else "sim_battery_ok", now,
-                             battery_pct=round(self.model.state.battery_pct, 1))  # fmt: skip
+            self.events.emit(
+                "sim_battery_low" if low else "sim_battery_ok",
+                now,
+                battery_pct=round(self.model.state.battery_pct, 1),
+            )
 
     def _phase_changes(self, changes: list[tuple[Phase, Phase, str]], now: float) -> None:
         for old, new, reason in changes:

@@ -307,8 +307,13 @@ class Simulator:
         """Change what the operator shows (for tests and interactive use; scenarios do it by steps)."""
         _g, light, bg = self._scene
         self._scene = (gesture, lighting or light, background or bg)
-        self._events.emit("sim_scene_changed", self._now(), gesture=gesture, lighting=self._scene[1],
-                          background=self._scene[2])  # fmt: skip
+        self._events.emit(
+            "sim_scene_changed",
+            self._now(),
+            gesture=gesture,
+            lighting=self._scene[1],
+            background=self._scene[2],
+        )
 
     def inject(self, fault: Any) -> None:
         """Start a fault now (a ``sim.faults`` model or a dict with a ``fault`` key)."""
@@ -481,8 +486,14 @@ class Simulator:
         scene, _steps, due = clock.advance(t)
         if (scene.gesture, scene.lighting, scene.background) != self._scene:
             self._scene = (scene.gesture, scene.lighting, scene.background)
-            self._events.emit("sim_scene_changed", now, gesture=scene.gesture, lighting=scene.lighting,
-                              background=scene.background, scenario_t_s=round(t, 3))  # fmt: skip
+            self._events.emit(
+                "sim_scene_changed",
+                now,
+                gesture=scene.gesture,
+                lighting=scene.lighting,
+                background=scene.background,
+                scenario_t_s=round(t, 3),
+            )
         if scene.operator_distance_m is not None:
             self.drone.model.move_operator(scene.operator_distance_m)
             self._events.emit("sim_operator_moved", now, distance_m=scene.operator_distance_m)

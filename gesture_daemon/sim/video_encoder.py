@@ -42,10 +42,12 @@ class VideoMode:
     stream_id: int
 
 
-H264_360P = VideoMode(codec=0x81, display_width=640, display_height=360, encoded_width=640, encoded_height=368,
-                      stream_id=1)  # fmt: skip
-H264_720P = VideoMode(codec=0x83, display_width=1280, display_height=720, encoded_width=1280,
-                      encoded_height=720, stream_id=2)  # fmt: skip
+H264_360P = VideoMode(
+    codec=0x81, display_width=640, display_height=360, encoded_width=640, encoded_height=368, stream_id=1
+)
+H264_720P = VideoMode(
+    codec=0x83, display_width=1280, display_height=720, encoded_width=1280, encoded_height=720, stream_id=2
+)
 
 
 def mode_for_codec(codec: int) -> VideoMode:

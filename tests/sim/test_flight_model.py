@@ -96,8 +96,13 @@ def test_tilt_limit_bounds_the_speed() -> None:
     speeds = []
     for angle in (0.1, 0.3):
         m = airborne()
-        run(m, 10.0, FlightInputs(takeoff=True, pcmd=Pcmd(True, 0.0, -1.0, 0.0, 0.0),
-                                  limits=Limits(euler_angle_max_rad=angle)))  # fmt: skip
+        run(
+            m,
+            10.0,
+            FlightInputs(
+                takeoff=True, pcmd=Pcmd(True, 0.0, -1.0, 0.0, 0.0), limits=Limits(euler_angle_max_rad=angle)
+            ),
+        )
         speeds.append(m.state.body_velocity_m_s[0])
         assert m.state.theta_rad == pytest.approx(-angle, rel=1e-3)
     assert speeds[1] == pytest.approx(3 * speeds[0], rel=1e-3)

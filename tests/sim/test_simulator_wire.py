@@ -13,6 +13,7 @@ from gesture_daemon.ardrone.navdata import ControlState, StateFlag
 from gesture_daemon.ardrone.pave import FrameType
 from gesture_daemon.config import Settings
 from gesture_daemon.sim.simulator import SimPorts, Simulator
+from gesture_daemon.synth.live import OperatorCamera
 from tests.sim.client import AtClient, NavdataClient, VideoClient, bootstrap
 
 
@@ -195,7 +196,7 @@ async def test_picture_shows_the_hand_smaller_when_the_drone_is_farther() -> Non
 
 def _changed_pixels(picture: np.ndarray, distance: float, sim: Simulator) -> int:
     """Pixels where the picture with the hand differs from the same scene with no gesture."""
-    camera = sim._camera_factory(640, 360)
+    camera = OperatorCamera(640, 360, sim.settings.simulator.seed)
     blank = camera.frame("none", "well_lit", "clear", distance, 0.0)
     diff = np.abs(picture[:360].astype(np.int16) - blank.astype(np.int16)).max(axis=2)
     return int((diff > 40).sum())
