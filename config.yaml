@@ -96,10 +96,12 @@ vision:
   tracking: true
   # Tracking window margin on each side, in box sizes. Default: 0.75.
   track_margin: 0.75
-  # Boxes at least this big are searched on a half-size frame (0 = off), in px. Default: 64.
+  # Boxes at least this big are searched with `near_scale_factor` (0 = off), in px. Default: 64.
   near_box_px: 64
   # Pyramid step for boxes of at least `near_box_px`. Default: 1.15.
   near_scale_factor: 1.15
+  # Frames a whole-frame sweep is spread over when nothing is tracked. Default: 3.
+  search_slices: 3
   # cv2.setNumThreads for the process (0 = leave OpenCV's default). Default: 0.
   opencv_threads: 0
   # Classifier workers. Default: 2.

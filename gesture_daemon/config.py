@@ -173,10 +173,13 @@ class VisionConfig(_Model):
         0.75, ge=0.1, le=4.0, description="Tracking window margin on each side, in box sizes."
     )
     near_box_px: int = Field(
-        64, ge=0, description="Boxes at least this big are searched on a half-size frame (0 = off), in px."
+        64, ge=0, description="Boxes at least this big are searched with `near_scale_factor` (0 = off), in px."
     )
     near_scale_factor: float = Field(
         1.15, gt=1.0, le=2.0, description="Pyramid step for boxes of at least `near_box_px`."
+    )
+    search_slices: int = Field(
+        3, ge=1, le=16, description="Frames a whole-frame sweep is spread over when nothing is tracked."
     )
     opencv_threads: int = Field(
         0, ge=0, le=64, description="cv2.setNumThreads for the process (0 = leave OpenCV's default)."

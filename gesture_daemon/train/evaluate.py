@@ -67,9 +67,7 @@ class DatasetError(UserInputError):
 
 
 class RecognizerLike(Protocol):
-    def recognize(self, frame: np.ndarray) -> Any: ...
-
-    def reset(self) -> None: ...
+    def recognize_full(self, frame: np.ndarray) -> Any: ...
 
 
 @dataclass(frozen=True)
@@ -555,13 +553,12 @@ def evaluate(
     dataset: str = "",
     progress: Callable[[int], None] | None = None,
 ) -> Evaluation:
-    """Run the recognizer on each frame independently (tracking reset between frames)."""
+    """Run the recognizer's whole-frame search on each frame independently (no tracking)."""
     results = []
     for i, sample in enumerate(samples):
         image = sample.load()
-        recognizer.reset()
         t0 = time.perf_counter()
-        detection = recognizer.recognize(image)
+        detection = recognizer.recognize_full(image)
         seconds = time.perf_counter() - t0
         results.append(judge(sample, detection, seconds))
         if progress is not None:

@@ -34,7 +34,7 @@ import shutil
 import sys
 import time
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -246,6 +246,75 @@ def real_material(
     return pos, hand_crops, backgrounds
 
 
+SYNTH_SEED_BASE = 10_000_000
+"""Training renders use seeds from here (evaluation datasets use ``gesture-daemon synth`` seeds)."""
+
+CONDITIONS: tuple[tuple[str, str, tuple[float, float]], ...] = tuple(
+    (light, bg, band)
+    for light in ("well_lit", "dim")
+    for bg in ("clear", "cluttered")
+    for band in ((0.3, 0.9144), (0.9144, 2.5))
+)
+
+
+def _synth_spec(gesture: str, k: int, i: int) -> Any:
+    from gesture_daemon.synth.render import SceneSpec
+
+    light, bg, (lo, hi) = CONDITIONS[i % len(CONDITIONS)]
+    seed = SYNTH_SEED_BASE + 100_000 * k + i
+    u = np.random.default_rng(seed).uniform()
+    return SceneSpec(gesture, light, bg, round(lo + (hi - lo) * u, 4), seed=seed)
+
+
+def _render_crops(job: tuple[str, int, int, int, str]) -> list[tuple[str, np.ndarray]]:
+    """Render one scene; return named grey crops: positives (3) or context crops / whole frames."""
+    from gesture_daemon.synth.render import render_scene
+
+    gesture, k, i, copies, _ = job
+    scene = render_scene(_synth_spec(gesture, k, i))
+    grey = cv2.cvtColor(scene.image, cv2.COLOR_BGR2GRAY)
+    if scene.box is None:
+        return [(f"frame_{gesture}_{i}", grey)]
+    rng = np.random.default_rng([SYNTH_SEED_BASE, k, i])
+    out = [(f"pos_{gesture}_{i}_{n}", c) for n, c in enumerate(augment(grey, scene.box, rng, copies, False))]
+    cx, cy, side = square_around(scene.box, 1.6)
+    out.append((f"ctx_{gesture}_{i}", crop_square(grey, cx, cy, side, 0.0, 64)))
+    return out
+
+
+def synth_material(
+    work: Path, counts: dict[str, int], negatives: int, copies: int, workers: int
+) -> tuple[dict[str, list[Path]], dict[str, list[Path]], list[Path]]:
+    """Synthetic positives per gesture, context crops per gesture (hard negatives for the others),
+    and whole gesture-free frames (empty rooms and "other" poses and distractors)."""
+    import multiprocessing
+
+    jobs = [(g, k, i, copies, "") for k, g in enumerate(GESTURES) for i in range(counts.get(g, 0))]
+    jobs += [("other" if i % 10 < 7 else "none", 9, i, 1, "") for i in range(negatives)]
+    pos: dict[str, list[Path]] = {g: [] for g in GESTURES}
+    ctx: dict[str, list[Path]] = {g: [] for g in GESTURES}
+    frames: list[Path] = []
+    if workers > 1:
+        with multiprocessing.get_context("fork").Pool(workers) as pool:
+            results = list(pool.imap(_render_crops, jobs, chunksize=8))
+    else:
+        results = [_render_crops(j) for j in jobs]
+    for crops in results:
+        for name, img in crops:
+            kind, gesture = name.split("_", 2)[:2]
+            if gesture == "little":
+                gesture = "little_finger"
+            elif gesture == "v":
+                gesture = "v_shape"
+            if kind == "pos":
+                pos[gesture].append(_save(img, work / "pos" / gesture / "synth" / f"{name}.png"))
+            elif kind == "ctx":
+                ctx[gesture].append(_save(img, work / "synth_hands" / gesture / f"{name}.png"))
+            else:
+                frames.append(_save(img, work / "synth_bg" / f"{name}.png"))
+    return pos, ctx, frames
+
+
 def _write_lists(gs: GestureSet, folder: Path) -> tuple[Path, Path]:
     folder.mkdir(parents=True, exist_ok=True)
     info = folder / "info.dat"
@@ -257,6 +326,127 @@ def _write_lists(gs: GestureSet, folder: Path) -> tuple[Path, Path]:
     return info, bg
 
 
+HARD_NEGATIVE_LABELS: dict[str, tuple[str, ...]] = {
+    "fist": ("palm", "two_fingers", "one_finger", "three_fingers", "four_fingers"),
+    "palm": ("fist", "two_fingers", "one_finger", "three_fingers", "four_fingers"),
+    "v_shape": ("fist", "palm", "one_finger", "three_fingers", "four_fingers"),
+    "go": ("fist", "palm", "two_fingers", "one_finger", "three_fingers", "four_fingers"),
+    "little_finger": ("fist", "palm", "two_fingers", "one_finger", "three_fingers", "four_fingers"),
+}
+"""Real hand crops (by hands-real label) used as negatives of each cascade; upright one_finger is a
+negative for go, since go is only the turned finger."""
+
+
+@dataclass(frozen=True)
+class CascadeParams:
+    """Trainer parameters of one shipped cascade (``gesture-daemon train`` flags)."""
+
+    stages: int
+    num_neg: int = 1500
+    max_false_alarm: float = 0.5
+    min_hit_rate: float = 0.995
+    mode: str = "BASIC"
+    feature_fraction: float = 0.3
+    max_weak: int = 100
+
+
+PARAMS: dict[str, CascadeParams] = {
+    "fist": CascadeParams(stages=14),
+    "palm": CascadeParams(stages=14),
+    "go": CascadeParams(stages=14),
+    "v_shape": CascadeParams(stages=14),
+    "little_finger": CascadeParams(stages=14),
+}
+
+
+def build_sets(
+    work: Path,
+    real_pos: dict[str, list[Path]],
+    real_hands: dict[str, list[Path]],
+    real_bg: list[Path],
+    synth_pos: dict[str, list[Path]],
+    synth_ctx: dict[str, list[Path]],
+    synth_bg: list[Path],
+) -> dict[str, GestureSet]:
+    """Each gesture's positives and negatives (paths) from the real and synthetic material."""
+    sets = {}
+    for g in GESTURES:
+        negatives = list(real_bg) + list(synth_bg)
+        real_neg = len(real_bg)
+        for label in HARD_NEGATIVE_LABELS[g]:
+            if g == "go" and label == "one_finger":
+                negatives += real_hands.get("one_finger", [])
+                real_neg += len(real_hands.get("one_finger", []))
+                continue
+            crops = real_hands.get(label, [])
+            if label == "one_finger":
+                crops = (
+                    crops + real_hands.get("one_finger@ccw", []) + real_hands.get("one_finger@cw+mirror", [])
+                )
+            negatives += crops
+            real_neg += len(crops)
+        for other in GESTURES:
+            if other != g:
+                negatives += synth_ctx.get(other, [])
+        if g == "go":  # go points left: the mirror image (pointing right) is not go
+            mirrored = []
+            for p in synth_ctx.get("go", []) + real_hands.get("one_finger@ccw", []):
+                img = cv2.imread(str(p), cv2.IMREAD_GRAYSCALE)
+                if img is not None:
+                    mirrored.append(_save(cv2.flip(img, 1), work / "mirrored_go" / p.name))
+            negatives += mirrored
+        gs = GestureSet(
+            g,
+            list(real_pos.get(g, [])) + list(synth_pos.get(g, [])),
+            negatives,
+            real_positives=len(real_pos.get(g, [])),
+            synth_positives=len(synth_pos.get(g, [])),
+            real_negatives=real_neg,
+            synth_negatives=len(negatives) - real_neg,
+        )
+        sets[g] = gs
+    return sets
+
+
+def train_one(
+    gs: GestureSet, work: Path, out: Path, params: CascadeParams, seed: int, workers: int
+) -> dict[str, Any]:
+    """Train one cascade with the project's trainer and copy it to ``out/<gesture>.xml``."""
+    from gesture_daemon.train.trainer import TrainParams, train_cascade
+
+    info, bg = _write_lists(gs, work / "lists" / gs.gesture)
+    xml = work / "xml" / f"{gs.gesture}.xml"
+    xml.parent.mkdir(parents=True, exist_ok=True)
+    tp = TrainParams(
+        num_neg=params.num_neg,
+        num_stages=params.stages,
+        min_hit_rate=params.min_hit_rate,
+        max_false_alarm=params.max_false_alarm,
+        mode=params.mode,
+        seed=seed,
+        workers=workers,
+        feature_fraction=params.feature_fraction,
+        max_weak=params.max_weak,
+    )
+    t0 = time.monotonic()
+    result = train_cascade([info], bg, xml, tp, progress_stream=sys.stderr)
+    seconds = time.monotonic() - t0
+    out.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(xml, out / f"{gs.gesture}.xml")
+    return {
+        "gesture": gs.gesture,
+        "positives": {"real": gs.real_positives, "synthetic": gs.synth_positives},
+        "negative_images": {"real": gs.real_negatives, "synthetic": gs.synth_negatives},
+        "params": asdict(params),
+        "stages": len(result.cascade.stages),
+        "weak_classifiers": sum(len(st.weak) for st in result.cascade.stages),
+        "stop_reason": result.stop_reason,
+        "train_seconds": round(seconds, 1),
+        "acceptance_ratio": result.reports[-1].acceptance_ratio if result.reports else None,
+        "stage_reports": [asdict(r) for r in result.reports],
+    }
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="make_cascades", description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default="cascades", help="folder for the five XML files")
@@ -265,6 +455,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--only", default="", help="comma-separated gestures to train (default: all)")
     parser.add_argument("--seed", type=int, default=20260613, help="seed of every random choice")
     parser.add_argument("--prepare-only", action="store_true", help="build the training sets and stop")
+    parser.add_argument("--workers", type=int, default=2, help="processes/threads for rendering and training")
+    parser.add_argument("--synth-negatives", type=int, default=240, help="gesture-free synthetic frames")
+    parser.add_argument(
+        "--stages", type=int, default=0, help="override every cascade's stage count (0 = keep)"
+    )
     args = parser.parse_args(argv)
     return run(args)
 
@@ -289,18 +484,36 @@ def run(args: argparse.Namespace) -> int:
         "real": use_real,
         "holdout_sessions": list(HOLDOUT_SESSIONS),
     }
+    real_pos: dict[str, list[Path]] = {}
+    real_hands: dict[str, list[Path]] = {}
+    real_bg: list[Path] = []
     if use_real and hands is not None:
-        pos, hand_crops, backgrounds = real_material(hands, work, rng, copies=4)
-        summary["real_positives"] = {g: len(v) for g, v in pos.items()}
-        summary["real_hand_crops"] = {k: len(v) for k, v in hand_crops.items()}
-        summary["real_backgrounds"] = len(backgrounds)
+        real_pos, real_hands, real_bg = real_material(hands, work, rng, copies=4)
+    synth_counts = {g: (900 if not use_real or g == "little_finger" else 350) for g in GESTURES}
+    if use_real and hands is not None:
+        synth_counts["v_shape"] = 500
+    synth_pos, synth_ctx, synth_bg = synth_material(work, synth_counts, args.synth_negatives, 3, args.workers)
+    sets = build_sets(work, real_pos, real_hands, real_bg, synth_pos, synth_ctx, synth_bg)
     summary["prepare_s"] = round(time.monotonic() - t0, 1)
-    (work / "summary.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
+    summary["sets"] = {
+        g: {
+            "positives_real": s.real_positives,
+            "positives_synthetic": s.synth_positives,
+            "negative_images_real": s.real_negatives,
+            "negative_images_synthetic": s.synth_negatives,
+        }
+        for g, s in sets.items()
+    }
     print(json.dumps(summary, indent=1))
     if args.prepare_only:
+        (work / "summary.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
         return 0
-    out.mkdir(parents=True, exist_ok=True)
-    del gestures
+    summary["cascades"] = {}
+    for k, g in enumerate(gestures):
+        params = PARAMS[g] if args.stages <= 0 else replace(PARAMS[g], stages=args.stages)
+        summary["cascades"][g] = train_one(sets[g], work, out, params, args.seed + k, args.workers)
+        (work / "summary.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
+    print(f"wrote {', '.join(str(out / (g + '.xml')) for g in gestures)}; summary in {work / 'summary.json'}")
     return 0
 
 

@@ -22,11 +22,13 @@ Theory of operation
 4. Resolution: candidates below their gesture's ``score_thresholds`` are dropped; the highest score
    wins (ties: more members, then the bigger box). Candidates of other gestures that overlap the
    winner are the same hand seen by a wrong cascade and are discarded with it.
-5. Speed: boxes of at least ``near_box_px`` are searched on a half-size frame with the coarser
-   ``near_scale_factor`` (a near hand is large, so a coarser step loses little); smaller boxes on
-   the full frame with ``scale_factor``. With ``tracking`` on, the next frame is searched first in a
-   window around the last detection at nearby scales only; the whole frame is searched when that
-   finds nothing.
+5. Speed: the recognizer builds the image pyramid itself, once per frame, and every cascade scans
+   each level at its native window only (OpenCV would build five pyramids). Levels are
+   ``scale_factor`` apart for boxes below ``near_box_px`` and ``near_scale_factor`` apart above
+   (a near hand is large, so a coarser step loses little). With ``tracking`` on, the next frame is
+   searched first around the last detection at nearby scales only. Otherwise the levels are dealt
+   into ``search_slices`` parts of equal cost and consecutive frames take turns, which bounds one
+   frame's cost; ``recognize_full`` scans every level at once (used by the evaluator).
 """
 
 from __future__ import annotations
@@ -274,12 +276,30 @@ def resolve(
     return max(eligible, key=lambda c: (c.score, c.neighbors, c.box[2] * c.box[3]))
 
 
-@dataclass(frozen=True)
-class _Band:
-    scale: float
-    factor: float
-    min_px: int
-    max_px: int
+def pyramid_factors(
+    window_px: int, lo_px: int, hi_px: int, step: float, near_px: int = 0, near_step: float = 0.0
+) -> list[float]:
+    """Scale factors of the levels to scan for boxes of ``lo_px``..``hi_px``: ``step`` apart below
+    ``near_px`` and ``near_step`` apart from there on (0 = one step everywhere)."""
+    out = []
+    f = max(1.0, lo_px / window_px)
+    while window_px * f <= hi_px + 1e-9:
+        out.append(f)
+        near = near_px > 0 and near_step > 1.0 and window_px * f >= near_px
+        f *= near_step if near else step
+    return out
+
+
+def split_levels(factors: Sequence[float], parts: int) -> list[list[float]]:
+    """Deal levels into ``parts`` slices of about equal cost (a level costs about 1 / f^2)."""
+    parts = max(1, min(parts, len(factors)))
+    slices: list[list[float]] = [[] for _ in range(parts)]
+    load = [0.0] * parts
+    for f in sorted(factors):
+        k = min(range(parts), key=lambda i: load[i])
+        slices[k].append(f)
+        load[k] += 1.0 / (f * f)
+    return [sorted(sl) for sl in slices]
 
 
 class Recognizer:
@@ -291,7 +311,10 @@ class Recognizer:
         if config.opencv_threads > 0:
             cv2.setNumThreads(config.opencv_threads)
         self._cascades = load_cascades(config, base_dir)
+        windows = {c.info.window for c in self._cascades}
+        self._window = max(windows, key=lambda wh: wh[0] * wh[1])
         self._last: Detection | None = None
+        self._slice = 0
         self.track_hits = 0
         self.full_searches = 0
 
@@ -306,120 +329,149 @@ class Recognizer:
         return {c.gesture: c.info for c in self._cascades}
 
     def reset(self) -> None:
-        """Forget the last detection (the next frame gets a full search)."""
+        """Forget the last detection and start the next sweep from its first slice."""
         self._last = None
+        self._slice = 0
 
     # -- scanning -----------------------------------------------------------------------------
 
-    def _bands(self, width: int, height: int, lo: int, hi: int, fast: bool) -> list[_Band]:
+    def _size_range(self, width: int, height: int) -> tuple[int, int]:
+        lo = max(self.config.min_size_px, self._window[1])
+        hi = self.config.max_size_px or min(width, height)
+        return lo, min(hi, width, height)
+
+    def full_factors(self, width: int, height: int) -> list[float]:
+        """The pyramid of a whole-frame search (distance bands: coarser steps for near hands)."""
+        lo, hi = self._size_range(width, height)
         cfg = self.config
-        split = cfg.near_box_px
-        if not fast or split <= 0 or split >= hi or split < 2 * max(self._window()):
-            return [_Band(1.0, cfg.scale_factor, lo, hi)]
-        bands = []
-        if lo < split:
-            bands.append(_Band(1.0, cfg.scale_factor, lo, split))
-        bands.append(_Band(0.5, cfg.near_scale_factor, max(lo, split), hi))
-        return bands
+        return pyramid_factors(
+            self._window[1], lo, hi, cfg.scale_factor, cfg.near_box_px, cfg.near_scale_factor
+        )
 
-    def _window(self) -> tuple[int, int]:
-        return max((c.info.window for c in self._cascades), key=lambda wh: wh[0] * wh[1])
-
-    def _scan(
-        self, grey: np.ndarray, bands: Sequence[_Band], offset: tuple[int, int] = (0, 0)
+    def _scan_levels(
+        self, grey: np.ndarray, factors: Iterable[float], offset: tuple[int, int] = (0, 0)
     ) -> list[Candidate]:
-        halves: dict[float, np.ndarray] = {1.0: grey}
-        out: list[Candidate] = []
-        for cascade in self._cascades:
-            rects_all: list[np.ndarray] = []
-            weights_all: list[np.ndarray] = []
-            for band in bands:
-                img = halves.get(band.scale)
-                if img is None:
-                    h, w = grey.shape[:2]
-                    size = (max(1, round(w * band.scale)), max(1, round(h * band.scale)))
-                    img = cv2.resize(grey, size, interpolation=cv2.INTER_AREA)
-                    halves[band.scale] = img
-                win_w, win_h = cascade.info.window
-                lo = max(win_h, round(band.min_px * band.scale))
-                hi = round(band.max_px * band.scale)
-                if hi < lo or img.shape[0] < win_h or img.shape[1] < win_w:
+        """Scan every cascade over the given pyramid levels of ``grey``; each level is resized once
+        and shared by all cascades, each of which scans it at its own window size only."""
+        h, w = grey.shape[:2]
+        rects: dict[str, list[np.ndarray]] = {c.gesture: [] for c in self._cascades}
+        weights: dict[str, list[np.ndarray]] = {c.gesture: [] for c in self._cascades}
+        for f in factors:
+            size = (round(w / f), round(h / f))
+            level = grey if f == 1.0 else cv2.resize(grey, size, interpolation=cv2.INTER_LINEAR)
+            for c in self._cascades:
+                ww, wh = c.info.window
+                if size[0] <= ww or size[1] <= wh:
                     continue
-                rects, _levels, weights = cascade.classifier.detectMultiScale3(
-                    img,
-                    scaleFactor=band.factor,
+                found, _levels, lw = c.classifier.detectMultiScale3(
+                    level,
+                    scaleFactor=2.0,
                     minNeighbors=0,
-                    minSize=(round(lo * win_w / win_h), lo),
-                    maxSize=(round(hi * win_w / win_h), hi),
+                    minSize=(ww, wh),
+                    maxSize=(ww, wh),
                     outputRejectLevels=True,
                 )
-                if len(rects):
-                    r = np.asarray(rects, dtype=np.float64).reshape(-1, 4) / band.scale
-                    rects_all.append(np.rint(r).astype(np.int64))
-                    weights_all.append(np.asarray(weights, dtype=np.float64).reshape(-1))
-            if not rects_all:
+                if len(found):
+                    r = np.asarray(found, dtype=np.float64).reshape(-1, 4) * f
+                    rects[c.gesture].append(np.rint(r).astype(np.int64))
+                    weights[c.gesture].append(np.asarray(lw, dtype=np.float64).reshape(-1))
+        return self._group(rects, weights, offset)
+
+    def _group(
+        self,
+        rects: Mapping[str, list[np.ndarray]],
+        weights: Mapping[str, list[np.ndarray]],
+        offset: tuple[int, int],
+    ) -> list[Candidate]:
+        out: list[Candidate] = []
+        for c in self._cascades:
+            if not rects[c.gesture]:
                 continue
             groups = group_windows(
-                np.vstack(rects_all), np.concatenate(weights_all), self.config.min_neighbors
+                np.vstack(rects[c.gesture]), np.concatenate(weights[c.gesture]), self.config.min_neighbors
             )
-            for (x, y, w, h), n, lw in groups:
-                box = (x + offset[0], y + offset[1], w, h)
-                out.append(Candidate(cascade.gesture, box, lw, n, candidate_score(lw, n, cascade.info)))
+            for (x, y, bw, bh), n, lw in groups:
+                box = (x + offset[0], y + offset[1], bw, bh)
+                out.append(Candidate(c.gesture, box, lw, n, candidate_score(lw, n, c.info)))
         return out
 
-    def _size_range(self, width: int, height: int) -> tuple[int, int]:
-        lo = self.config.min_size_px
-        hi = self.config.max_size_px or min(width, height)
-        return lo, min(hi, min(width, height))
-
-    def candidates(self, frame: np.ndarray, fast: bool = True) -> list[Candidate]:
+    def candidates(self, frame: np.ndarray) -> list[Candidate]:
         """Every grouped detection of every cascade over the whole frame (no tracking, no thresholds)."""
         grey = to_grey(frame)
         h, w = grey.shape[:2]
-        lo, hi = self._size_range(w, h)
-        return self._scan(grey, self._bands(w, h, lo, hi, fast))
+        return self._scan_levels(grey, self.full_factors(w, h))
 
-    def recognize(self, frame: np.ndarray) -> Detection | None:
-        """The frame's gesture, or None; uses the tracking window when enabled."""
+    def recognize_full(self, frame: np.ndarray) -> Detection | None:
+        """The whole frame in one go (all levels), without tracking: the evaluator's view."""
         grey = to_grey(frame)
         h, w = grey.shape[:2]
-        lo, hi = self._size_range(w, h)
+        winner = resolve(self._scan_levels(grey, self.full_factors(w, h)), self.config.score_thresholds)
+        return None if winner is None else self._detection(winner, w, h)
+
+    def recognize(self, frame: np.ndarray) -> Detection | None:
+        """The frame's gesture, or None.
+
+        With ``tracking``, a window around the last detection is searched first. Otherwise (or
+        when that finds nothing) the frame is searched over one slice of the pyramid: the levels
+        are dealt into ``search_slices`` parts of equal cost and consecutive frames take turns,
+        so one frame's cost stays bounded and a full sweep takes ``search_slices`` frames.
+        """
+        grey = to_grey(frame)
+        h, w = grey.shape[:2]
         thresholds = self.config.score_thresholds
         winner: Candidate | None = None
         if self.config.tracking and self._last is not None:
-            winner = resolve(self._track(grey, self._last.box, lo, hi), thresholds)
+            winner = resolve(self._track(grey, self._last.box), thresholds)
             if winner is not None:
                 self.track_hits += 1
         if winner is None:
             self.full_searches += 1
-            winner = resolve(self._scan(grey, self._bands(w, h, lo, hi, True)), thresholds)
+            slices = split_levels(self.full_factors(w, h), self.config.search_slices)
+            part = slices[self._slice % len(slices)]
+            self._slice = (self._slice + 1) % len(slices)
+            winner = resolve(self._scan_levels(grey, part), thresholds)
         detection = None if winner is None else self._detection(winner, w, h)
         self._last = detection
         return detection
 
     def recognize_naive(self, frame: np.ndarray) -> Detection | None:
-        """The baseline: every cascade over the whole frame at ``scale_factor``, no tracking."""
+        """The baseline: each cascade's own ``detectMultiScale3`` over the whole frame at
+        ``scale_factor`` (OpenCV builds five pyramids), no bands, no tracking, no slices."""
         grey = to_grey(frame)
         h, w = grey.shape[:2]
         lo, hi = self._size_range(w, h)
-        winner = resolve(self._scan(grey, self._bands(w, h, lo, hi, False)), self.config.score_thresholds)
+        rects: dict[str, list[np.ndarray]] = {c.gesture: [] for c in self._cascades}
+        weights: dict[str, list[np.ndarray]] = {c.gesture: [] for c in self._cascades}
+        for c in self._cascades:
+            ww, wh = c.info.window
+            found, _levels, lw = c.classifier.detectMultiScale3(
+                grey,
+                scaleFactor=self.config.scale_factor,
+                minNeighbors=0,
+                minSize=(round(lo * ww / wh), lo),
+                maxSize=(round(hi * ww / wh), hi),
+                outputRejectLevels=True,
+            )
+            if len(found):
+                rects[c.gesture].append(np.asarray(found, dtype=np.int64).reshape(-1, 4))
+                weights[c.gesture].append(np.asarray(lw, dtype=np.float64).reshape(-1))
+        winner = resolve(self._group(rects, weights, (0, 0)), self.config.score_thresholds)
         return None if winner is None else self._detection(winner, w, h)
 
-    def _track(self, grey: np.ndarray, box: Box, lo: int, hi: int) -> list[Candidate]:
+    def _track(self, grey: np.ndarray, box: Box) -> list[Candidate]:
         x, y, bw, bh = box
         m = self.config.track_margin
         h, w = grey.shape[:2]
         x0, y0 = max(0, int(x - m * bw)), max(0, int(y - m * bh))
         x1, y1 = min(w, int(x + bw + m * bw)), min(h, int(y + bh + m * bh))
         roi = grey[y0:y1, x0:x1]
-        t_lo = max(lo, int(bh / 1.5))
-        t_hi = min(hi, int(bh * 1.5) + 1, roi.shape[0], roi.shape[1])
+        lo, hi = self._size_range(w, h)
+        t_lo = max(lo, int(bh / 1.4))
+        t_hi = min(hi, int(bh * 1.4) + 1, roi.shape[0], roi.shape[1])
         if t_hi < t_lo:
             return []
-        band = _Band(1.0, self.config.scale_factor, t_lo, t_hi)
-        if bh >= 2 * self.config.near_box_px > 0:
-            band = _Band(0.5, self.config.near_scale_factor, t_lo, t_hi)
-        return self._scan(roi, [band], offset=(x0, y0))
+        factors = pyramid_factors(self._window[1], t_lo, t_hi, self.config.scale_factor)
+        return self._scan_levels(roi, factors, offset=(x0, y0))
 
     def _detection(self, c: Candidate, width: int, height: int) -> Detection:
         ratio = self.config.hand_per_box.get(c.gesture, 1.0)
