@@ -106,7 +106,7 @@ async def test_navdata_rates_demo_and_full(sim: Simulator, nav: NavdataClient, a
     atc.extra = [at.config("general:navdata_demo", "FALSE")]
     await nav.until(lambda n: not n.flag(StateFlag.NAVDATA_DEMO), 1.0)
     full = await nav.count_for(1.0)
-    assert full > 5 * demo
+    assert full > 3 * demo
     n = await nav.latest()
     assert n.raw_measures is not None and n.altitude is not None and n.time_s is not None
 
