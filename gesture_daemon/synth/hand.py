@@ -391,13 +391,19 @@ def forearm(
     return caps
 
 
-def build_hand(pose: HandPose, shape: HandShape, sleeve_start: float = 0.6) -> HandGeometry:
+def build_hand(
+    pose: HandPose,
+    shape: HandShape,
+    sleeve_start: float = 0.6,
+    forearm_length: float = 1.7,
+    sleeve_extra: float = 6.0,
+) -> HandGeometry:
     """The posed hand with forearm and sleeve, in hand-length units, wrist at the origin."""
     caps: list[Capsule] = []
     for k, name in enumerate(FINGERS):
         caps += _finger(name, pose.fingers[k], shape, k)
     caps += _thumb(pose, shape)
-    caps += forearm(shape, pose.forearm_bend_deg, sleeve_start)
+    caps += forearm(shape, pose.forearm_bend_deg, sleeve_start, forearm_length, sleeve_extra)
     geom = HandGeometry(caps, [_palm(shape)])
     frame = np.eye(3)
     if pose.handedness == "left":

@@ -18,8 +18,9 @@ not hand) and ``box`` is the tight ``(x, y, w, h)`` around that mask, for the fi
 
 from __future__ import annotations
 
+import functools
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from typing import Any
 
 import av
@@ -91,6 +92,8 @@ class SceneSpec:
     hand_height_m: float = camera.DEFAULT_HAND_HEIGHT_M
     anchor: tuple[float, float] | None = None
     """Centre of the subject's box as fractions of the frame (x, y); None = drawn from the seed."""
+    body: bool | None = None
+    """Draw the operator's head, torso and upper arm behind a hand (None = drawn: 70% of images)."""
 
     def validate(self) -> None:
         """Raise :class:`SceneSpecError` naming the first bad field."""
@@ -475,7 +478,6 @@ class _Subject:
     unit_px: float
     palette: Palette
     rng: np.random.Generator
-    decals: list[tuple[str, tuple[float, ...]]] = field(default_factory=list)
 
 
 def _bounds(geom: HandGeometry, hand_only: bool) -> tuple[float, float, float, float] | None:
@@ -490,10 +492,14 @@ def _bounds(geom: HandGeometry, hand_only: bool) -> tuple[float, float, float, f
     for s in geom.slabs:
         if hand_only and not s.hand:
             continue
-        half = s.normal * (s.thickness / 2.0)
+        nl = math.sqrt(float(s.normal[0] ** 2 + s.normal[1] ** 2 + s.normal[2] ** 2)) or 1.0
+        half = s.normal * (s.thickness / 2.0 / nl)
         for pts in (s.points + half, s.points - half):
-            xs += [float(v) for v in pts[:, 0]]
-            ys += [float(v) for v in pts[:, 1]]
+            rel = pts - s.cut_origin
+            cn = s.cut_normal
+            keep = rel[:, 0] * cn[0] + rel[:, 1] * cn[1] + rel[:, 2] * cn[2] >= 0.0
+            xs += [float(v) for v in pts[keep, 0]]
+            ys += [float(v) for v in pts[keep, 1]]
     if not xs:
         return None
     return min(xs), min(ys), max(xs), max(ys)
@@ -547,6 +553,83 @@ def _place(
     return left - bounds[0], top - bounds[1]
 
 
+_HAND_LENGTH_M = 0.19  # one hand-length unit L of the hand model, in metres (wrist to middle fingertip)
+
+
+def _person(
+    head: tuple[float, float],
+    px_m: float,
+    z0: float,
+    palette: Palette,
+    rng: np.random.Generator,
+    arms_down: bool,
+) -> tuple[list[Capsule], list[Slab]]:
+    """Head (with hair, eyes, brows, nose, mouth, ears), neck and torso, in image pixels (y down)."""
+    hx, hy = head
+
+    def p(x: float, y: float, z: float) -> np.ndarray:
+        return np.array([hx + x * px_m, hy + y * px_m, z0 + z * px_m])
+
+    hair_tone = float(rng.uniform(0.03, 0.45))
+    hair = _c3(np.clip(hair_tone * np.array([rng.uniform(0.5, 0.8), rng.uniform(0.7, 0.9), 1.0]), 0, 1))
+    dark = _c3(np.array(palette.skin) * 0.18)
+    lip = _c3(np.array(palette.skin) * np.array([0.7, 0.62, 0.85]))
+    skin_front = np.array([0.0, 0.0, 1.0])
+
+    def skin(a: np.ndarray, b: np.ndarray, ra: float, rb: float) -> Capsule:
+        return Capsule(a, b, ra * px_m, rb * px_m, hand=False, dorsal=skin_front)
+
+    def prop(a: np.ndarray, b: np.ndarray, r: float, color: tuple[float, float, float]) -> Capsule:
+        return Capsule(a, b, r * px_m, r * px_m, hand=False, color=color)
+
+    caps = [
+        skin(p(0, -0.045, 0), p(0, 0.03, 0), 0.08, 0.066),
+        Capsule(p(0, -0.07, -0.03), p(0, 0.0, -0.05), 0.088 * px_m, 0.082 * px_m, hand=False, color=hair),
+        skin(p(0, 0.07, -0.03), p(0, 0.17, -0.03), 0.052, 0.056),
+        skin(p(0.0, 0.0, 0.07), p(0.0, 0.025, 0.078), 0.012, 0.016),
+        Capsule(
+            p(-0.022, 0.052, 0.06), p(0.022, 0.052, 0.06), 0.005 * px_m, 0.005 * px_m, hand=False, color=lip
+        ),
+    ]
+    for side in (-1.0, 1.0):
+        caps.append(skin(p(side * 0.077, 0.0, -0.01), p(side * 0.077, 0.012, -0.01), 0.017, 0.015))
+        caps.append(prop(p(side * 0.03, -0.01, 0.062), p(side * 0.03, -0.01, 0.062), 0.011, dark))
+        caps.append(prop(p(side * 0.014, -0.033, 0.066), p(side * 0.046, -0.036, 0.064), 0.0045, hair))
+        if arms_down:
+            caps.append(
+                Capsule(
+                    p(side * 0.2, 0.24, -0.06),
+                    p(side * 0.24, 0.8, -0.06),
+                    0.055 * px_m,
+                    0.05 * px_m,
+                    hand=False,
+                    material="sleeve",
+                )
+            )
+    torso = np.array(
+        [
+            p(-0.16, 0.16, -0.08),
+            p(0.16, 0.16, -0.08),
+            p(0.225, 0.22, -0.08),
+            p(0.235, 0.35, -0.08),
+            p(0.22, 1.2, -0.08),
+            p(-0.22, 1.2, -0.08),
+            p(-0.235, 0.35, -0.08),
+            p(-0.225, 0.22, -0.08),
+        ]
+    )
+    slab = Slab(
+        points=torso,
+        normal=np.array([0.0, 0.0, 1.0]),
+        thickness=0.2 * px_m,
+        cut_origin=np.zeros(3),
+        cut_normal=np.zeros(3),
+        hand=False,
+        color=palette.sleeve,
+    )
+    return caps, [slab]
+
+
 def _hand_subject(
     pose_name: str,
     spec: SceneSpec,
@@ -558,8 +641,17 @@ def _hand_subject(
     w, h = spec.size
     pose = jittered_pose(pose_name, rng)
     shape = random_shape(rng)
-    sleeve_start = float(rng.uniform(0.35, 1.2))
-    geom = build_hand(pose, shape, sleeve_start)
+    drawn_body = bool(rng.uniform() < 0.7)
+    with_body = drawn_body if spec.body is None else spec.body
+    sleeve_start = float(rng.uniform(0.35, 1.0))
+    upper_arm_deg = float(rng.uniform(5.0, 45.0))
+    geom = build_hand(
+        pose,
+        shape,
+        sleeve_start,
+        forearm_length=0.26 / _HAND_LENGTH_M if with_body else 1.7,
+        sleeve_extra=0.05 if with_body else 6.0,
+    )
     _x0, y0, _x1, y1 = geom.hand_extent()
     target = camera.hand_height_px(spec.distance_m, spec.hand_height_m * scale, w, h, spec.diagonal_fov_deg)
     unit = target / (y1 - y0)
@@ -568,68 +660,34 @@ def _hand_subject(
     hb = _bounds(placed, hand_only=True)
     assert hb is not None
     dx, dy = _place(hb, w, h, rng, spec.anchor)
-    return _Subject(_to_screen(geom, unit, dx, dy), unit, palette, rng), target
+    screen = _to_screen(geom, unit, dx, dy)
+    if with_body:
+        # the person behind the hand, scaled like the hand (a go hand drawn larger brings its body closer)
+        px_m = unit / _HAND_LENGTH_M
+        d_app = camera.focal_px(w, h, spec.diagonal_fov_deg) / px_m
+        px_body = px_m * d_app / (d_app + 0.25)
+        fore = next(c for c in screen.capsules if not c.hand and c.material == "skin")
+        elbow = fore.b
+        side = 1.0 if pose.handedness == "right" else -1.0
+        a = math.radians(upper_arm_deg)
+        shoulder = elbow + np.array([side * math.sin(a), -math.cos(a), 0.0]) * 0.29 * px_body
+        shoulder[2] = -0.25 * px_m
+        head = (float(shoulder[0]) + side * 0.19 * px_body, float(shoulder[1]) - 0.2 * px_body)
+        caps, slabs = _person(head, px_body, -0.3 * px_m, palette, rng, arms_down=False)
+        r_arm = 0.05 * px_body
+        caps.append(Capsule(elbow, shoulder, r_arm, r_arm * 1.1, hand=False, material="sleeve"))
+        screen = HandGeometry(screen.capsules + caps, screen.slabs + slabs)
+    return _Subject(screen, unit, palette, rng), target
 
 
 def _face_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -> _Subject:
+    """A person facing the camera with their arms down: a face, not a hand."""
     w, h = spec.size
-    fpx = camera.focal_px(w, h, spec.diagonal_fov_deg) * 0.23 * float(rng.uniform(0.9, 1.1)) / spec.distance_m
-    hair = _c3(np.clip(rng.uniform(0.02, 0.35) * np.array(rng.uniform(0.6, 1.0, 3)), 0, 1))
-    shirt = palette.sleeve
-    caps = [
-        Capsule(
-            np.array([0.0, -0.2, 0.0]),
-            np.array([0.0, 0.12, 0.0]),
-            0.36,
-            0.29,
-            hand=False,
-            dorsal=np.array([0.0, 0.0, 1.0]),
-        ),
-        Capsule(
-            np.array([0.0, -0.26, -0.12]), np.array([0.0, -0.02, -0.16]), 0.41, 0.38, hand=False, color=hair
-        ),
-        Capsule(
-            np.array([0.0, 0.3, -0.05]),
-            np.array([0.0, 0.65, -0.05]),
-            0.2,
-            0.22,
-            hand=False,
-            dorsal=np.array([0.0, 0.0, 1.0]),
-        ),
-        Capsule(
-            np.array([-0.55, 0.95, -0.2]), np.array([0.55, 0.95, -0.2]), 0.4, 0.4, hand=False, color=shirt
-        ),
-    ]
-    geom = HandGeometry(caps, [])
-    # head frame is already y-down; scale to pixels
-    g = geom.transformed(np.diag([fpx, fpx, fpx]))
-    for c in g.capsules:
-        c.ra *= fpx
-        c.rb *= fpx
-    b = _bounds(g, hand_only=False)
-    assert b is not None
-    head_b = (b[0], -0.7 * fpx, b[2], 0.5 * fpx)
+    px_m = camera.focal_px(w, h, spec.diagonal_fov_deg) * float(rng.uniform(0.9, 1.1)) / spec.distance_m
+    head_b = (-0.09 * px_m, -0.14 * px_m, 0.09 * px_m, 0.12 * px_m)
     dx, dy = _place(head_b, w, h, rng, spec.anchor)
-    g = g.transformed(np.eye(3), np.array([dx, dy, 0.0]))
-    eye = tuple(float(c) * 0.25 for c in palette.skin)
-    decals: list[tuple[str, tuple[float, ...]]] = []
-    for sx in (-0.13, 0.13):
-        decals.append(("ellipse", (dx + sx * fpx, dy - 0.03 * fpx, 0.055 * fpx, 0.025 * fpx, *eye)))
-        decals.append(
-            (
-                "line",
-                (
-                    dx + sx * fpx - 0.07 * fpx,
-                    dy - 0.1 * fpx,
-                    dx + sx * fpx + 0.07 * fpx,
-                    dy - 0.11 * fpx,
-                    *eye,
-                ),
-            )
-        )
-    decals.append(("line", (dx - 0.08 * fpx, dy + 0.2 * fpx, dx + 0.08 * fpx, dy + 0.2 * fpx, *eye)))
-    decals.append(("line", (dx, dy + 0.0 * fpx, dx - 0.02 * fpx, dy + 0.1 * fpx, *(v * 2.5 for v in eye))))
-    return _Subject(g, fpx, palette, rng, decals)
+    caps, slabs = _person((dx, dy), px_m, 0.0, palette, rng, arms_down=True)
+    return _Subject(HandGeometry(caps, slabs), px_m, palette, rng)
 
 
 def _object_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -> _Subject:
@@ -778,8 +836,12 @@ class _CamParams:
 _LUT_SIZE = 16384
 
 
+@functools.lru_cache(maxsize=128)
 def tone_lut(gamma: float) -> np.ndarray:
-    """Tone curve ``x ** gamma`` sampled at ``_LUT_SIZE`` levels, to uint8 (scalar libm: same everywhere)."""
+    """Tone curve ``x ** gamma`` sampled at ``_LUT_SIZE`` levels, to uint8 (scalar libm: same everywhere).
+
+    Cached: lighting draws gamma in steps of 0.005. Do not modify the returned array.
+    """
     step = 1.0 / (_LUT_SIZE - 1)
     vals = [min(255, max(0, round(math.pow(i * step, gamma) * 255.0))) for i in range(_LUT_SIZE)]
     return np.array(vals, dtype=np.uint8)
@@ -839,36 +901,6 @@ def _box_of(mask: np.ndarray) -> tuple[int, int, int, int] | None:
         return None
     xs = np.flatnonzero(mask.any(axis=0))
     return int(xs[0]), int(ys[0]), int(xs[-1] - xs[0] + 1), int(ys[-1] - ys[0] + 1)
-
-
-def _draw_decals(img: np.ndarray, decals: list[tuple[str, tuple[float, ...]]], unit: float) -> None:
-    th = max(1, round(unit * 0.02))
-    for kind, p in decals:
-        if kind == "ellipse":
-            cx, cy, ax, ay, b, g, r = p
-            cv2.ellipse(
-                img,
-                (round(cx * 16), round(cy * 16)),
-                (max(16, round(ax * 16)), max(16, round(ay * 16))),
-                0,
-                0,
-                360,
-                (b, g, r),
-                -1,
-                cv2.LINE_AA,
-                4,
-            )
-        else:
-            x0, y0, x1, y1, b, g, r = p
-            cv2.line(
-                img,
-                (round(x0 * 16), round(y0 * 16)),
-                (round(x1 * 16), round(y1 * 16)),
-                (b, g, r),
-                th,
-                cv2.LINE_AA,
-                4,
-            )
 
 
 @dataclass
@@ -941,9 +973,6 @@ def compose_scene(spec: SceneSpec) -> Composition:
             subject_mask[y0 : y0 + ph, x0 : x0 + pw] = cov >= 0.5
             mask[y0 : y0 + ph, x0 : x0 + pw] = handcov >= 0.5
             layer = (col, cov, handcov, x0, y0)
-        if subject.decals:
-            _draw_decals(linear, subject.decals, subject.unit_px)
-            layer = None  # decals live in the full image only
     return Composition(
         spec=spec,
         background=bg_linear,

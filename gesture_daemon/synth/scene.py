@@ -73,6 +73,7 @@ def draw_lighting(kind: str, rng: np.random.Generator) -> LightParams:
     else:
         raise ValueError(f"unknown lighting {kind!r}; expected one of {', '.join(LIGHTINGS)}")
     wb = (1.0 - cast, 1.0 + tint, 1.0 + cast)
+    gamma = round(gamma * 200.0) / 200.0  # steps of 0.005, so tone curves can be cached
     return LightParams(
         kind=kind,
         exposure=exposure,
@@ -101,8 +102,12 @@ def illumination_map(width: int, height: int, light: LightParams) -> np.ndarray:
 
 
 def _color(rng: np.random.Generator, lo: int = 0, hi: int = 256) -> tuple[int, int, int]:
-    c = rng.integers(lo, hi, size=3)
-    return int(c[0]), int(c[1]), int(c[2])
+    """A random colour, muted towards its own grey the way painted and printed things in rooms are."""
+    c = rng.integers(lo, hi, size=3).astype(np.float64)
+    grey = float(c.mean())
+    k = float(rng.uniform(0.35, 0.75))
+    m = c * (1.0 - k) + grey * k
+    return int(m[0]), int(m[1]), int(m[2])
 
 
 def _wall_color(rng: np.random.Generator) -> np.ndarray:
@@ -200,7 +205,7 @@ def _books(img: np.ndarray, x0: int, x1: int, y_base: int, max_h: int, rng: np.r
 
 def _poster(img: np.ndarray, rng: np.random.Generator) -> None:
     h, w = img.shape[:2]
-    pw = int(w * rng.uniform(0.12, 0.3))
+    pw = int(w * rng.uniform(0.08, 0.2))
     ph = int(pw * rng.uniform(0.9, 1.5))
     x0 = int(rng.integers(0, max(1, w - pw)))
     y0 = int(rng.integers(0, max(1, h - ph)))
@@ -284,7 +289,7 @@ def cluttered_background(width: int, height: int, rng: np.random.Generator) -> n
         cv2.rectangle(img, (shelf_x0, y), (shelf_x1, y + max(3, gap // 10)), wood, -1)
     cv2.rectangle(img, (shelf_x0 - 4, top), (shelf_x0, height), wood, -1)
     cv2.rectangle(img, (shelf_x1, top), (shelf_x1 + 4, height), wood, -1)
-    for _ in range(int(rng.integers(1, 4))):
+    for _ in range(int(rng.integers(0, 3))):
         _poster(img, rng)
     if rng.uniform() < 0.75:
         _foliage(img, rng)

@@ -35,15 +35,17 @@ def test_box_follows_the_camera_model_and_gesture() -> None:
 
 
 def test_hand_is_drawn_where_the_box_says() -> None:
-    cam = OperatorCamera(seed=2)
+    cam = OperatorCamera(seed=2, anchor=(0.4, 0.5))
     empty = cam.frame("none", "well_lit", "clear", 0.7, 0.0).astype(np.int16)
-    lf = cam.render("fist", "well_lit", "clear", 0.7, 0.0)
-    assert lf.box is not None
-    x, y, w, h = lf.box
-    diff = np.abs(lf.image.astype(np.int16) - empty).max(axis=2) > 25
-    inside = diff[y : y + h, x : x + w].mean()
-    above = diff[: max(0, y - 3)].mean()
-    assert inside > 0.5 and above < 0.01
+    for t in (0.0, 0.8, 1.9):
+        lf = cam.render("fist", "well_lit", "clear", 0.7, t)
+        assert lf.box is not None
+        x, y, w, h = lf.box
+        diff = np.abs(lf.image.astype(np.int16) - empty).max(axis=2) > 25
+        assert diff[y : y + h, x : x + w].mean() > 0.5
+        # the hand sways a little around the anchor, no more
+        assert abs(x + w / 2 - 0.4 * 640) < 0.1 * h + 4
+        assert abs(y + h / 2 - 0.5 * 360) < 0.1 * h + 4
 
 
 def test_dim_frames_are_darker() -> None:

@@ -52,7 +52,7 @@ def test_truth_records_the_spec() -> None:
 
 @pytest.mark.parametrize("gesture", GESTURES)
 def test_box_is_tight_around_the_drawn_hand(gesture: str) -> None:
-    spec = SceneSpec(gesture, "well_lit", "clear", 0.55, seed=41, rotation_deg=0.0, degrade=False)
+    spec = SceneSpec(gesture, "well_lit", "clear", 0.55, seed=41, rotation_deg=0.0, degrade=False, body=False)
     scene = render_scene(spec)
     empty = render_scene(SceneSpec("none", "well_lit", "clear", 0.55, seed=41, degrade=False))
     assert scene.box is not None and scene.truth.box == scene.box
@@ -72,6 +72,19 @@ def test_box_is_tight_around_the_drawn_hand(gesture: str) -> None:
         cy, cx = np.nonzero(region)
         assert abs(cy.min() - y) <= 2
         assert abs(cx.min() - x) <= 3 and abs(cx.max() - (x + w - 1)) <= 3
+
+
+@pytest.mark.parametrize("gesture", GESTURES)
+def test_box_is_the_hand_not_the_body_behind_it(gesture: str) -> None:
+    spec = SceneSpec(gesture, "well_lit", "clear", 1.2, seed=43, rotation_deg=0.0, degrade=False, body=True)
+    scene = render_scene(spec)
+    alone = render_scene(
+        SceneSpec(gesture, "well_lit", "clear", 1.2, seed=43, rotation_deg=0.0, degrade=False, body=False)
+    )
+    assert scene.box == alone.box  # the body is behind the hand and never part of its box
+    assert scene.truth.subject_box is not None and scene.box is not None
+    _, _, sw, sh = scene.truth.subject_box
+    assert sw * sh > 2 * scene.box[2] * scene.box[3]
 
 
 @pytest.mark.parametrize("distance", [0.35, 0.6, 0.9, 1.5, 2.4])
