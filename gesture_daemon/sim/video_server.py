@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -147,6 +148,9 @@ class VideoServer:
         skip_until_idr = False  # after a backpressure drop, nothing until the next IDR
         encoded_any = False
         last_write_at = 0.0
+        last_frame_number = -1
+        last_gop: int | None = None
+        pending: asyncio.Future[EncodedFrame] | None = None
         try:
             next_t = loop.time()
             while not writer.is_closing():
@@ -155,7 +159,9 @@ class VideoServer:
                     await asyncio.sleep(next_t - now)
                     now = loop.time()
                 next_t = max(next_t + 1.0 / FPS, now)  # skip missed ticks rather than bursting
-                frame_number = int((now - self._boot_s()) * FPS)
+                # Frame numbers follow the drone's clock (30 per second since boot) and never repeat.
+                frame_number = max(int((now - self._boot_s()) * FPS), last_frame_number + 1)
+                last_frame_number = frame_number
                 if self._offline():
                     break
                 mode = self._mode()
@@ -172,13 +178,22 @@ class VideoServer:
                     camera_size = (mode.display_width, mode.display_height)
                 if self._faults.video_stalled():
                     continue
-                on_grid = frame_number % GOP == 0
+                # An IDR opens each GOP window of the drone's frame clock (even if ticks were skipped).
+                gop_index = frame_number // GOP
+                on_grid = frame_number % GOP == 0 if last_gop is None else gop_index != last_gop
+                last_gop = gop_index
                 view = self._view()
                 gesture = view.gesture if abs(view.bearing_deg) <= HALF_FOV_DEG else "none"
                 t_s = now - self._boot_s()
-                encoded = await asyncio.to_thread(
-                    _render_and_encode, camera, encoder, gesture, view, t_s, on_grid or not encoded_any
+                # The shield keeps a cancelled stream from closing the encoder under the worker thread.
+                pending = loop.run_in_executor(
+                    None,
+                    functools.partial(
+                        _render_and_encode, camera, encoder, gesture, view, t_s, on_grid or not encoded_any
+                    ),
                 )
+                encoded = await asyncio.shield(pending)
+                pending = None
                 encoded_any = True
                 first, joining = joining, False
                 if first and encoded.keyframe and not on_grid:
@@ -221,7 +236,7 @@ class VideoServer:
                     loop.call_at(at, _late_write, writer, corrupted)
         finally:
             if encoder is not None:
-                encoder.close()
+                _close_after(encoder, pending)
 
     async def close(self) -> None:
         self.drop_client("shutdown")
@@ -229,6 +244,22 @@ class VideoServer:
             self.server.close()
             with contextlib.suppress(asyncio.TimeoutError):
                 await asyncio.wait_for(self.server.wait_closed(), 2.0)
+
+
+def _close_after(encoder: H264Encoder, pending: asyncio.Future[EncodedFrame] | None) -> None:
+    """Close ``encoder`` now, or once the worker thread still using it is done."""
+    if pending is None or pending.done():
+        if pending is not None and not pending.cancelled():
+            pending.exception()  # retrieved, so an error there is not reported as unhandled
+        encoder.close()
+        return
+
+    def done(f: asyncio.Future[EncodedFrame]) -> None:
+        if not f.cancelled():
+            f.exception()
+        encoder.close()
+
+    pending.add_done_callback(done)
 
 
 def _late_write(writer: asyncio.StreamWriter, data: bytes) -> None:
