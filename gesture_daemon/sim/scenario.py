@@ -12,6 +12,7 @@ A scenario file::
     operator_distance_m: 2.0 # where the drone starts, in metres from the operator
     lighting: well           # dim | well
     background: clear        # clear | cluttered
+    battery_pct: 100         # the battery level at power-on
     end: 30                  # scenario end, seconds after its start
     steps:                   # the operator's timeline, in order of `at`
       - {at: 2, gesture: palm, hold: 1.5}   # show palm for 1.5 s, then no gesture

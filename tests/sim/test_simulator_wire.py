@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import asyncio
-from collections.abc import AsyncIterator
+import socket
+from collections.abc import AsyncIterator, Iterator
 
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ from gesture_daemon.ardrone import at
 from gesture_daemon.ardrone.navdata import ControlState, StateFlag
 from gesture_daemon.ardrone.pave import FrameType
 from gesture_daemon.config import Settings
+from gesture_daemon.errors import UserInputError
 from gesture_daemon.sim.simulator import SimPorts, Simulator
 from gesture_daemon.synth.live import OperatorCamera
 from tests.sim.client import AtClient, NavdataClient, VideoClient, bootstrap
@@ -26,9 +28,9 @@ async def sim() -> AsyncIterator[Simulator]:
 
 
 @pytest.fixture
-def nav(sim: Simulator) -> NavdataClient:
+def nav(sim: Simulator) -> Iterator[NavdataClient]:
     c = NavdataClient(sim.ports.navdata)
-    yield c  # type: ignore[misc]
+    yield c
     c.close()
 
 
@@ -200,3 +202,14 @@ def _changed_pixels(picture: np.ndarray, distance: float, sim: Simulator) -> int
     blank = camera.frame("none", "well_lit", "clear", distance, 0.0)
     diff = np.abs(picture[:360].astype(np.int16) - blank.astype(np.int16)).max(axis=2)
     return int((diff > 40).sum())
+
+
+async def test_a_taken_port_is_a_user_error() -> None:
+    taken = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    taken.bind(("127.0.0.1", 0))
+    try:
+        sim = Simulator(Settings(), None, SimPorts(taken.getsockname()[1], 0, 0, 0))
+        with pytest.raises(UserInputError, match="cannot bind"):
+            await sim.start()
+    finally:
+        taken.close()
