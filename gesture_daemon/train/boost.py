@@ -334,7 +334,9 @@ class StageModel:
 def stage_threshold(pos_scores: NDArray[np.float64], min_hit_rate: float) -> float:
     """traincascade's rule: the positive score at sorted index int((1 - min_hit_rate) * n_pos)."""
     srt = np.sort(pos_scores)
-    idx = int((1.0 - min_hit_rate) * srt.size)
+    # in float32 like traincascade's ``(int)((1.0F - minHitRate) * numPos)``; in double,
+    # (1 - 0.995) * 1000 is 4.99999... and would pick a different index
+    idx = int(np.float32(np.float32(1.0) - np.float32(min_hit_rate)) * np.float32(srt.size))
     idx = min(max(idx, 0), srt.size - 1)
     return float(np.float32(srt[idx]))
 

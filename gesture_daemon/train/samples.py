@@ -10,7 +10,6 @@ keeps only windows the cascade trained so far still accepts. Must not: boost or 
 
 from __future__ import annotations
 
-import math
 import os
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -167,11 +166,13 @@ class NegativeBatch:
 class NegativeSampler:
     """Hard-negative mining over background images, scanned like ``detectMultiScale`` scans.
 
-    Each visit to an image picks a random scale factor in ``scale_range``, a random stride in
-    ``step_range`` and a random grid offset, builds the bilinear pyramid the detector builds, and
-    evaluates every grid window through the cascade so far (all windows when there is none). The
-    variance gate applies, so windows with sigma <= 10 are never kept. At most ``per_visit`` accepted
-    windows are kept from one visit (at random), so negatives come from many images.
+    Each visit to an image (images are visited in a random order, cyclically) picks a random scale
+    factor in ``scale_range``, a random stride in ``step_range``, one level of the detector's bilinear
+    pyramid (each level as likely as its share of the windows, which is how the detector's windows
+    are spread) and a random grid offset, and evaluates every grid window of that level through the
+    cascade so far. The variance gate applies, so windows with sigma <= 10 are never kept. At most
+    ``per_visit`` accepted windows (default 2% of the request) are kept from one visit, at random, so
+    negatives come from many images.
     The acceptance ratio is accepted / evaluated windows, the false-alarm rate per scanned window.
     """
 
@@ -217,15 +218,16 @@ class NegativeSampler:
     def n_images(self) -> int:
         return len(self._usable)
 
-    def _levels(self, img: NDArray[np.uint8], factor: float) -> Iterable[NDArray[np.uint8]]:
-        rows, cols = img.shape
+    def _level_sizes(self, rows: int, cols: int, factor: float) -> list[tuple[int, int]]:
+        """The detector's pyramid: (round(cols / f^k), round(rows / f^k)) while a window fits."""
+        out: list[tuple[int, int]] = []
         k = 0
         while True:
             f = factor**k
             w, h = round(cols / f), round(rows / f)
             if w < self.width + 1 or h < self.height + 1:
-                return
-            yield img if k == 0 else np.asarray(cv2.resize(img, (w, h), interpolation=cv2.INTER_LINEAR))
+                return out
+            out.append((w, h))
             k += 1
 
     def sample(
@@ -239,13 +241,15 @@ class NegativeSampler:
     ) -> NegativeBatch:
         """Mine ``count`` windows the cascade accepts (or stop when ``max_windows`` were evaluated)."""
         if per_visit is None:
-            per_visit = max(4, math.ceil(2 * count / self.n_images))
+            per_visit = max(4, count // 50)
         kept: list[NDArray[np.uint8]] = []
         n_kept = consumed = accepted = 0
         tilted = evaluator.needs_tilted if evaluator is not None else False
         order = rng.permutation(self._usable)
-        pos = 0
-        while n_kept < count and consumed < max_windows:
+        pos = visits = 0
+        max_visits = 1000 * len(order) + count  # bound even if no level ever yields a window
+        while n_kept < count and consumed < max_windows and visits < max_visits:
+            visits += 1
             if pos == len(order):
                 order = rng.permutation(self._usable)
                 pos = 0
@@ -253,31 +257,38 @@ class NegativeSampler:
             pos += 1
             factor = float(rng.uniform(*self.scale_range))
             step = int(rng.integers(self.step_range[0], self.step_range[1] + 1))
-            found: list[NDArray[np.uint8]] = []
-            for level in self._levels(img, factor):
-                off = (int(rng.integers(0, step)), int(rng.integers(0, step)))
-                ii = integral_images(level, tilted=tilted)
-                rows, cols = level.shape
-                xs = np.arange(off[0], cols - self.width + 1, step, dtype=np.intp)
-                ys = np.arange(off[1], rows - self.height + 1, step, dtype=np.intp)
-                if xs.size == 0 or ys.size == 0:
-                    continue
-                gx, gy = (a.ravel() for a in np.meshgrid(xs, ys))
-                if evaluator is None:
-                    ok = _variance_ok(ii, gy * ii.stride + gx, self.width, self.height)
-                else:
-                    ok = evaluator.evaluate_integral(ii, gy * ii.stride + gx).accepted
-                consumed += int(gx.size)
-                hits = np.flatnonzero(ok)
-                accepted += int(hits.size)
-                if hits.size > per_visit:
-                    hits = rng.choice(hits, size=per_visit, replace=False)
-                for h in hits:
-                    x, y = int(gx[h]), int(gy[h])
-                    found.append(level[y : y + self.height, x : x + self.width].copy())
-            if len(found) > per_visit:
-                pick = rng.choice(len(found), size=per_visit, replace=False)
-                found = [found[int(i)] for i in pick]
+            sizes = self._level_sizes(img.shape[0], img.shape[1], factor)
+            counts = np.array(
+                [((w - self.width) // step + 1) * ((h - self.height) // step + 1) for w, h in sizes],
+                dtype=np.float64,
+            )
+            k = int(rng.choice(len(sizes), p=counts / counts.sum()))
+            w_k, h_k = sizes[k]
+            level: NDArray[np.uint8] = (
+                img
+                if k == 0
+                else np.asarray(cv2.resize(img, (w_k, h_k), interpolation=cv2.INTER_LINEAR), dtype=np.uint8)
+            )
+            off = (int(rng.integers(0, step)), int(rng.integers(0, step)))
+            ii = integral_images(level, tilted=tilted)
+            xs = np.arange(off[0], w_k - self.width + 1, step, dtype=np.intp)
+            ys = np.arange(off[1], h_k - self.height + 1, step, dtype=np.intp)
+            if xs.size == 0 or ys.size == 0:
+                continue
+            gx, gy = (a.ravel() for a in np.meshgrid(xs, ys))
+            if evaluator is None:
+                ok = _variance_ok(ii, gy * ii.stride + gx, self.width, self.height)
+            else:
+                ok = evaluator.evaluate_integral(ii, gy * ii.stride + gx).accepted
+            consumed += int(gx.size)
+            hits = np.flatnonzero(ok)
+            accepted += int(hits.size)
+            if hits.size > per_visit:
+                hits = np.sort(rng.choice(hits, size=per_visit, replace=False))
+            found = [
+                level[int(gy[h]) : int(gy[h]) + self.height, int(gx[h]) : int(gx[h]) + self.width].copy()
+                for h in hits
+            ]
             take = found[: count - n_kept]
             kept.extend(take)
             n_kept += len(take)
