@@ -447,6 +447,86 @@ def train_one(
     }
 
 
+CALIBRATION_SEED_BASE = 20_000_000
+"""Calibration renders (distance constant, score thresholds) use seeds from here."""
+
+
+def _render_calibration(
+    job: tuple[str, int, int],
+) -> tuple[str, np.ndarray, tuple[int, int, int, int] | None, float]:
+    from gesture_daemon.synth.render import SceneSpec, render_scene
+
+    gesture, k, i = job
+    light, bg, (lo, hi) = CONDITIONS[i % len(CONDITIONS)]
+    seed = CALIBRATION_SEED_BASE + 100_000 * k + i
+    u = np.random.default_rng(seed).uniform()
+    scene = render_scene(SceneSpec(gesture, light, bg, round(lo + (hi - lo) * u, 4), seed=seed))
+    return gesture, scene.image, scene.box, scene.truth.distance_m
+
+
+def calibrate(
+    cascades: Path, per_gesture: int, negatives: int, workers: int, fp_per_1000: float = 1.0
+) -> dict[str, Any]:
+    """Fit ``vision.hand_per_box`` and choose ``vision.score_thresholds`` on calibration renders.
+
+    hand_per_box: per gesture, the median ratio of the true hand height (from the true distance)
+    to the box height over correct detections, which makes the median distance error zero.
+    score_thresholds: per gesture, the lowest threshold at which that gesture's detections on the
+    gesture-free frames stay within ``fp_per_1000 / 5`` per 1,000 frames (a fifth of the budget
+    each), never above what would drop more than 2 % of its correct detections unless needed.
+    """
+    import multiprocessing
+
+    from gesture_daemon.config import CameraConfig, VisionConfig
+    from gesture_daemon.train.evaluate import box_matches
+    from gesture_daemon.vision.distance import fit_hand_per_box
+    from gesture_daemon.vision.recognizer import Recognizer
+
+    jobs = [(g, k, i) for k, g in enumerate(GESTURES) for i in range(per_gesture)]
+    jobs += [("other" if i % 10 < 7 else "none", 9, i) for i in range(negatives)]
+    with multiprocessing.get_context("fork").Pool(max(1, workers)) as pool:
+        frames = list(pool.imap(_render_calibration, jobs, chunksize=8))
+    rec = Recognizer(
+        VisionConfig(cascades_dir=cascades.resolve(), score_thresholds=dict.fromkeys(GESTURES, 0.0))
+    )
+    camera = CameraConfig()
+    pos_scores: dict[str, list[float]] = {g: [] for g in GESTURES}
+    neg_scores: dict[str, list[float]] = {g: [] for g in GESTURES}
+    heights: dict[str, list[tuple[float, float]]] = {g: [] for g in GESTURES}
+    n_free = 0
+    for gesture, image, box, distance in frames:
+        cands = rec.candidates(image)
+        if gesture in GESTURES and box is not None:
+            for c in cands:
+                if c.gesture == gesture and box_matches(c.box, box):
+                    pos_scores[gesture].append(c.score)
+            best = max(
+                (c for c in cands if c.gesture == gesture and box_matches(c.box, box)),
+                key=lambda c: c.score,
+                default=None,
+            )
+            if best is not None:
+                heights[gesture].append((best.box[3], distance))
+        else:
+            n_free += 1
+            for g in GESTURES:
+                top = max((c.score for c in cands if c.gesture == g), default=None)
+                if top is not None:
+                    neg_scores[g].append(top)
+    out: dict[str, Any] = {"hand_per_box": {}, "score_thresholds": {}, "gesture_free_frames": n_free}
+    for g in GESTURES:
+        if heights[g]:
+            hs, ds = zip(*heights[g], strict=True)
+            out["hand_per_box"][g] = round(fit_hand_per_box(hs, ds, camera, 640, 360), 4)
+        allowed = int(fp_per_1000 / len(GESTURES) * n_free / 1000.0)
+        negs = sorted(neg_scores[g], reverse=True)
+        thr = 0.0 if len(negs) <= allowed else negs[allowed] + 1e-4
+        out["score_thresholds"][g] = round(thr, 4)
+        kept = sum(s >= thr for s in pos_scores[g])
+        out.setdefault("kept_positive_share", {})[g] = round(kept / max(1, len(pos_scores[g])), 3)
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="make_cascades", description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default="cascades", help="folder for the five XML files")
@@ -466,6 +546,9 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
+    if args.calibrate_only:
+        print(json.dumps(calibrate(out, 120, 600, args.workers), indent=1))
+        return 0
     work = Path(args.work)
     hands = Path(args.hands) if args.hands else None
     use_real = hands is not None and (hands / "annotations.csv").is_file()
@@ -513,6 +596,9 @@ def run(args: argparse.Namespace) -> int:
         params = PARAMS[g] if args.stages <= 0 else replace(PARAMS[g], stages=args.stages)
         summary["cascades"][g] = train_one(sets[g], work, out, params, args.seed + k, args.workers)
         (work / "summary.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
+    summary["calibration"] = calibrate(out, 120, 600, args.workers)
+    (work / "summary.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
+    print(json.dumps(summary["calibration"], indent=1))
     print(f"wrote {', '.join(str(out / (g + '.xml')) for g in gestures)}; summary in {work / 'summary.json'}")
     return 0
 
