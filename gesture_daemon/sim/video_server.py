@@ -19,6 +19,7 @@ import asyncio
 import contextlib
 import functools
 import math
+import socket
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Protocol
@@ -32,7 +33,8 @@ from gesture_daemon.sim.video_encoder import EncodedFrame, H264Encoder, VideoMod
 
 FPS = 30
 GOP = 15
-WRITE_BUFFER_LIMIT = 512 * 1024
+WRITE_BUFFER_LIMIT = 256 * 1024
+SOCKET_SNDBUF = 64 * 1024  # a small kernel queue, like the drone's, so a slow reader shows up as drops
 HALF_FOV_DEG = 40.0
 SCENARIO_TO_SYNTH_LIGHTING = {"well": "well_lit", "dim": "dim"}
 """Scenario files say ``well``/``dim``; the renderer calls them ``well_lit``/``dim``."""  # the operator leaves the picture beyond this bearing (92° diagonal, 16:9)
@@ -71,6 +73,7 @@ class VideoServer:
         boot_s: Callable[[], float],
         emit: Callable[[str, dict[str, Any]], None],
         header_size: int = 64,
+        write_buffer_limit: int = WRITE_BUFFER_LIMIT,
     ) -> None:
         self._view = view
         self._mode = mode
@@ -80,6 +83,7 @@ class VideoServer:
         self._boot_s = boot_s
         self._emit = emit
         self.header_size = header_size
+        self.write_buffer_limit = write_buffer_limit
         self.server: asyncio.Server | None = None
         self._writer: asyncio.StreamWriter | None = None
         self._task: asyncio.Task[None] | None = None
@@ -108,6 +112,10 @@ class VideoServer:
             writer.close()
             return
         self._writer = writer
+        sock = writer.get_extra_info("socket")
+        if sock is not None:
+            with contextlib.suppress(OSError):
+                sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, SOCKET_SNDBUF)
         self.clients_served += 1
         self._emit("sim_video_client_connected", {"peer": peer})
         stream = asyncio.create_task(self._stream(writer), name="sim-video-stream")
@@ -198,10 +206,14 @@ class VideoServer:
                 first, joining = joining, False
                 if first and encoded.keyframe and not on_grid:
                     continue  # the encoder's start-up IDR, off the drone's grid: never on the wire
+                # The position in the encoder's stream: frames dropped below leave a gap in it.
+                position = byte_position
+                byte_position += len(encoded.payload)
                 if skip_until_idr and not encoded.keyframe:
+                    self.frames_dropped += 1
                     continue
                 skip_until_idr = False
-                if writer.transport.get_write_buffer_size() > WRITE_BUFFER_LIMIT:
+                if writer.transport.get_write_buffer_size() > self.write_buffer_limit:
                     self.frames_dropped += 1
                     skip_until_idr = True
                     continue
@@ -218,9 +230,8 @@ class VideoServer:
                     header1_size=encoded.sps_size,
                     header2_size=encoded.pps_size,
                     stream_id=mode.stream_id,
-                    stream_byte_position=byte_position,
+                    stream_byte_position=position,
                 )
-                byte_position += len(encoded.payload)
                 corrupted = self._faults.corrupt_video(packet)
                 if corrupted is not packet:
                     self.frames_corrupted += 1
