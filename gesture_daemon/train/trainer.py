@@ -2,7 +2,9 @@
 
 Owns: the stage loop (refill positives through the cascade so far, mine hard negatives, boost a stage,
 save it), resuming from ``OUT.stages/`` (one ``stage_NN.xml`` per finished stage plus ``params.json``),
-the stopping rules (stage count, acceptance-ratio break, exhausted positives or negatives), the per-stage
+the stopping rules (stage count, acceptance-ratio break, traincascade's required leaf false-alarm rate
+``max_false_alarm ** stages / max_depth``, exhausted positives, or fewer than half the wanted
+negatives found within ``max_neg_windows`` scanned windows), the per-stage
 ``train_stage_done`` log line and the terminal progress line, and writing the final XML with
 ``stageParams``/``featureParams`` recorded and features renumbered to those used.
 Must not: evaluate detection quality (``train.evaluate``) or depend on the daemon.
@@ -359,6 +361,7 @@ def train_cascade(
     progress = _Progress(progress_stream if progress_stream is not None else sys.stderr, params.num_stages)
     reports: list[StageReport] = []
     stop_reason = "num_stages"
+    required_leaf_fa = params.max_false_alarm**params.num_stages / params.max_depth  # traincascade's rule
     try:
         for si_ in range(resumed, params.num_stages):
             if stop_after is not None and len(reports) >= stop_after:
@@ -391,8 +394,17 @@ def train_cascade(
                     "train_acceptance_break", stage=si_, acceptance_ratio=ratio, value=params.acceptance_break
                 )
                 break
+            if stages and ratio <= required_leaf_fa:
+                stop_reason = "required_leaf_false_alarm"
+                log.info(
+                    "train_required_false_alarm_reached",
+                    stage=si_,
+                    acceptance_ratio=ratio,
+                    value=required_leaf_fa,
+                )
+                break
             n_neg = int(batch.windows.shape[0])
-            if batch.exhausted and n_neg < max(1, target // 10):
+            if batch.exhausted and n_neg < max(1, target // 2):
                 stop_reason = "negatives_exhausted"
                 log.warning(
                     "train_negatives_exhausted",

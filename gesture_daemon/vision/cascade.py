@@ -431,14 +431,15 @@ def save_cascade(cascade: Cascade, path: str | os.PathLike[str]) -> None:
 class IntegralImages:
     """Integral images laid out flat, with windows addressed by the flat index of their top-left corner.
 
-    ``sum``/``tilted`` are int64 and ``sqsum`` float64 (exact for any 8-bit image OpenCV would scan);
+    ``sum``/``tilted`` are int32 (as OpenCV keeps them: rectangle sums are exact even where the totals
+    wrap around) or int64, and ``sqsum`` float64 (exact for any 8-bit image OpenCV would scan);
     index ``y * stride + x`` is S(x, y) in OpenCV's (h+1) x (w+1) layout. ``tilted`` is None when no
     tilted feature needs it.
     """
 
-    sum: NDArray[np.int64]
+    sum: NDArray[np.int32] | NDArray[np.int64]
     sqsum: NDArray[np.float64]
-    tilted: NDArray[np.int64] | None
+    tilted: NDArray[np.int32] | NDArray[np.int64] | None
     stride: int
 
 
@@ -448,11 +449,16 @@ def integral_images(gray: NDArray[np.uint8], tilted: bool = False) -> IntegralIm
         raise ValueError("integral_images needs a 2-D uint8 image")
     if tilted:
         s, q, t = cv2.integral3(gray, sdepth=cv2.CV_32S, sqdepth=cv2.CV_64F)
-        t_flat: NDArray[np.int64] | None = t.astype(np.int64).ravel()
+        t_flat: NDArray[np.int32] | None = np.asarray(t, dtype=np.int32).ravel()
     else:
         s, q = cv2.integral2(gray, sdepth=cv2.CV_32S, sqdepth=cv2.CV_64F)
         t_flat = None
-    return IntegralImages(s.astype(np.int64).ravel(), q.astype(np.float64).ravel(), t_flat, gray.shape[1] + 1)
+    return IntegralImages(
+        np.asarray(s, dtype=np.int32).ravel(),
+        np.asarray(q, dtype=np.float64).ravel(),
+        t_flat,
+        gray.shape[1] + 1,
+    )
 
 
 def _tilted_batch(img: NDArray[np.int64]) -> NDArray[np.int64]:
@@ -609,26 +615,32 @@ class CascadeEvaluator:
         features: NDArray[np.intp],
         vnf: NDArray[np.float32],
     ) -> NDArray[np.float32]:
-        """Normalised values (len(features), len(origins)) in OpenCV's float32 arithmetic."""
+        """Normalised values (len(features), len(origins)) in OpenCV's float32 arithmetic.
+
+        raw = w0*s0 + w1*s1 (+ w2*s2), each product and sum rounded to float32 in that order, then
+        raw * varianceNormFactor. All corners of all features come from one gather per integral image.
+        """
+        features = np.asarray(features, dtype=np.intp)
         offs = self._offsets(ii.stride)
-        out = np.empty((len(features), len(origins)), dtype=np.float32)
-        for row, f in enumerate(features):
-            src = ii.tilted if self._tilted[f] else ii.sum
+        out = np.empty((features.size, origins.size), dtype=np.float32)
+        for tilted_group in (False, True):
+            rows = np.flatnonzero(self._tilted[features] == tilted_group)
+            if rows.size == 0:
+                continue
+            src = ii.tilted if tilted_group else ii.sum
             if src is None:
                 raise ValueError("tilted feature evaluated without a tilted integral image")
-            raw: NDArray[np.float32] | None = None
-            for k in range(3):
-                wk = self._weights[f, k]
-                if k == 2 and wk == 0:
-                    break
-                o = offs[f, k]
-                rs = (
-                    src[origins + o[0]] - src[origins + o[1]] - src[origins + o[2]] + src[origins + o[3]]
-                ).astype(np.float32)
-                term = wk * rs
-                raw = term if raw is None else raw + term
-            assert raw is not None
-            out[row] = raw * vnf
+            f = features[rows]
+            corner = offs[f].reshape(-1)  # (k*12,): rect-major, 4 corners each
+            g = src[corner[:, None] + origins[None, :]].reshape(f.size, 3, 4, origins.size)
+            sums = (g[:, :, 0] - g[:, :, 1] - g[:, :, 2] + g[:, :, 3]).astype(np.float32)
+            w = self._weights[f]
+            raw = w[:, 0, None] * sums[:, 0] + w[:, 1, None] * sums[:, 1]
+            third = w[:, 2] != 0
+            if third.any():
+                raw[third] += w[third, 2, None] * sums[third, 2]
+            raw *= vnf[None, :]
+            out[rows] = raw
         return out
 
     def evaluate_integral(
