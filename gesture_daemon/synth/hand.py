@@ -199,12 +199,13 @@ _PHALANGES = {  # proximal, middle, distal lengths
 _RADIUS = {"index": 0.052, "middle": 0.054, "ring": 0.050, "little": 0.043}
 _PALM = np.array(  # palm outline of a right hand (palm view), runs past the wrist crease at y = 0
     [
-        (-0.150, -0.25),
-        (0.140, -0.25),
+        (-0.135, -0.25),
+        (0.125, -0.25),
         (0.140, 0.0),
-        (0.175, 0.060),
-        (0.212, 0.170),
-        (0.222, 0.300),
+        (0.155, 0.050),
+        (0.188, 0.130),
+        (0.212, 0.220),
+        (0.220, 0.300),
         (0.210, 0.400),
         (0.196, 0.478),
         (0.170, 0.525),
@@ -216,9 +217,10 @@ _PALM = np.array(  # palm outline of a right hand (palm view), runs past the wri
         (-0.170, 0.478),
         (-0.196, 0.430),
         (-0.210, 0.300),
-        (-0.195, 0.140),
-        (-0.165, 0.050),
-        (-0.150, 0.0),
+        (-0.200, 0.180),
+        (-0.180, 0.110),
+        (-0.160, 0.050),
+        (-0.145, 0.0),
     ]
 )
 _PALM_LINES = [  # heart, head and life lines (x, y)
@@ -226,7 +228,7 @@ _PALM_LINES = [  # heart, head and life lines (x, y)
     [(-0.18, 0.32), (-0.05, 0.33), (0.08, 0.34), (0.18, 0.37)],
     [(0.18, 0.36), (0.10, 0.30), (0.06, 0.20), (0.05, 0.08), (0.05, 0.02)],
 ]
-_THUMB_CMC = np.array([0.120, 0.090, 0.015])
+_THUMB_CMC = np.array([0.105, 0.125, 0.015])
 _THUMB_LEN = (0.200, 0.155, 0.125)
 _THUMB_R = (0.075, 0.058, 0.053, 0.047)
 _PALM_THICKNESS = 0.15
@@ -349,8 +351,22 @@ def _thumb(pose: HandPose, shape: HandShape) -> list[Capsule]:
     return caps
 
 
+def _chaikin(pts: np.ndarray, iterations: int = 2) -> np.ndarray:
+    """Corner-cutting of a closed polygon: a rounder outline with the same overall shape."""
+    out = pts
+    for _ in range(iterations):
+        nxt = np.roll(out, -1, axis=0)
+        out = np.stack([0.75 * out + 0.25 * nxt, 0.25 * out + 0.75 * nxt], axis=1).reshape(-1, out.shape[1])
+    return out
+
+
+_PALM_SMOOTH = _chaikin(_PALM)
+
+
 def _palm(shape: HandShape) -> Slab:
-    pts = np.column_stack([_PALM[:, 0] * shape.palm_width, _PALM[:, 1], np.zeros(len(_PALM))])
+    pts = np.column_stack(
+        [_PALM_SMOOTH[:, 0] * shape.palm_width, _PALM_SMOOTH[:, 1], np.zeros(len(_PALM_SMOOTH))]
+    )
     lines = [
         np.array([(x * shape.palm_width, y, _PALM_THICKNESS / 2) for x, y in ln], dtype=np.float64)
         for ln in _PALM_LINES
@@ -366,14 +382,19 @@ def _palm(shape: HandShape) -> Slab:
 
 
 def forearm(
-    shape: HandShape, bend_deg: float, sleeve_start: float, length: float = 1.7, sleeve_extra: float = 6.0
+    shape: HandShape,
+    bend_deg: float,
+    sleeve_start: float,
+    length: float = 1.7,
+    sleeve_extra: float = 6.0,
+    z: float = -0.08,
 ) -> list[Capsule]:
     """Forearm from the wrist crease down (flat-cut at the wrist), and a sleeve from ``sleeve_start``."""
     b = math.radians(bend_deg)
     d = np.array([math.sin(b), -math.cos(b), 0.0])
-    r0, r1 = 0.142 * shape.forearm_width, 0.19 * shape.forearm_width
-    a = np.array([0.0, 0.0, -0.01])
-    caps = [Capsule(a=a, b=a + d * length, ra=r0, rb=r1, hand=False, cap_a=False)]
+    r0, r1 = 0.145 * shape.forearm_width, 0.19 * shape.forearm_width
+    a = np.array([0.0, 0.0, z])  # behind the visible face: its rounded top hides under the palm heel
+    caps = [Capsule(a=a, b=a + d * length, ra=r0, rb=r1, hand=False)]
     if sleeve_start < length:
         frac = sleeve_start / length
         rs = r0 + (r1 - r0) * frac + 0.045
@@ -403,7 +424,9 @@ def build_hand(
     for k, name in enumerate(FINGERS):
         caps += _finger(name, pose.fingers[k], shape, k)
     caps += _thumb(pose, shape)
-    caps += forearm(shape, pose.forearm_bend_deg, sleeve_start, forearm_length, sleeve_extra)
+    # the back view turns z around: keep the forearm behind whichever face the camera sees
+    fz = -0.08 if pose.view == "palm" else 0.08
+    caps += forearm(shape, pose.forearm_bend_deg, sleeve_start, forearm_length, sleeve_extra, fz)
     geom = HandGeometry(caps, [_palm(shape)])
     frame = np.eye(3)
     if pose.handedness == "left":
@@ -554,7 +577,10 @@ def jittered_pose(name: str, rng: np.random.Generator, spread: float = 1.0) -> H
     fingers = []
     for f in p.fingers:
         curled = f.mcp_deg > 45
-        spl = f.splay_deg * float(rng.uniform(0.6, 1.35)) + float(rng.normal(0.0, 2.0 * spread))
+        if curled:  # curled fingers press against each other
+            spl = f.splay_deg * float(rng.uniform(0.3, 1.0)) + float(rng.normal(0.0, 0.8 * spread))
+        else:
+            spl = f.splay_deg * float(rng.uniform(0.6, 1.35)) + float(rng.normal(0.0, 2.0 * spread))
         j = 7.0 if curled else 5.0
         fingers.append(
             FingerPose(
@@ -597,6 +623,6 @@ def random_shape(rng: np.random.Generator) -> HandShape:
         finger_length=(lengths[0], lengths[1], lengths[2], lengths[3]),
         thumb_length=float(rng.uniform(0.92, 1.08)),
         width=float(rng.uniform(0.88, 1.12)),
-        palm_width=float(rng.uniform(0.93, 1.07)),
-        forearm_width=float(rng.uniform(0.93, 1.07)),
+        palm_width=float(rng.uniform(0.95, 1.05)),
+        forearm_width=float(rng.uniform(0.96, 1.08)),
     )

@@ -368,7 +368,7 @@ class _Raster:
         cv2.fillPoly(mask, [np.round(local * 16).astype(np.int32)], 1, lineType=cv2.LINE_8, shift=4)
         if not mask.any():
             return
-        dt = cv2.distanceTransform(mask, cv2.DIST_L2, 5).astype(np.float64) / ss
+        dt = cv2.distanceTransform(mask, cv2.DIST_L2, cv2.DIST_MASK_PRECISE).astype(np.float64) / ss
         keep = mask.astype(bool)
         cn = s.cut_normal
         cnl = math.hypot(float(cn[0]), float(cn[1]))
@@ -376,7 +376,7 @@ class _Raster:
             keep &= (px - s.cut_origin[0]) * cn[0] + (py - s.cut_origin[1]) * cn[1] >= 0.0
         rr = s.thickness / 2.0
         u = np.clip(dt / max(rr, 1e-6), 0.0, 1.0)
-        hh = rr * np.sqrt(1.0 - (1.0 - u) ** 2)
+        hh = _box_blur(rr * np.sqrt(1.0 - (1.0 - u) ** 2), max(1, ss))
         palm_visible = nrm[2] >= 0.0
         nv = nrm if palm_visible else -nrm
         cx, cy, cz = (float(v) for v in s.points.mean(axis=0))
@@ -403,7 +403,7 @@ class _Raster:
                         lines, [np.round(pts * 16).astype(np.int32)], False, 255, th, cv2.LINE_AA, 4
                     )
                 if palm_visible:
-                    alb *= (1.0 - 0.2 * lines.astype(np.float64) / 255.0)[..., None]
+                    alb *= (1.0 - 0.13 * lines.astype(np.float64) / 255.0)[..., None]
                 else:  # tendons and veins show faintly on the back of the hand
                     alb *= (1.0 - 0.04 * lines.astype(np.float64) / 255.0)[..., None]
         self._write(sl, win, z, n, alb, s.hand)
@@ -519,7 +519,7 @@ def _rasterize(
         return None
     hand_b = _bounds(subject.geom, hand_only=True)
     size = (hand_b[3] - hand_b[1]) if hand_b else (b[3] - b[1])
-    ss = 3 if size < 60 else 2 if size < 170 else 1
+    ss = 3 if size < 60 else 2
     r = _Raster(x0, y0, x1 - x0, y1 - y0, ss, subject.unit_px)
     for s in subject.geom.slabs:
         r.slab(s, subject.palette)
