@@ -101,7 +101,15 @@ def _default_camera_factory(seed: int) -> Callable[[int, int], FrameSource]:
 
 
 class Simulator:
-    """A simulated AR.Drone 2.0 on real sockets."""
+    """A simulated AR.Drone 2.0 on real sockets.
+
+    ``settings``: the ``simulator`` section (bind address, PaVE header size, seed) and, when ``ports``
+    is None, the ``drone.*_port`` values. ``scenario``: what the operator shows and which faults
+    strike (None: nothing shown, no faults; ``set_gesture`` and ``inject`` still work).
+    ``camera_factory(width, height)``: the front camera's picture source (default
+    ``synth.live.OperatorCamera`` with ``simulator.seed``). ``com_watchdog_bit_s``: silence after
+    which state bit 30 is set (default ``sim.drone.COM_WATCHDOG_BIT_S``).
+    """
 
     def __init__(
         self,
