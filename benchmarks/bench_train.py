@@ -51,7 +51,7 @@ def main() -> int:
     ap.add_argument("--stages", type=int, default=20)
     ap.add_argument("--mode", default="BASIC")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
-    ap.add_argument("--feature-fraction", type=float, default=1.0)
+    ap.add_argument("--feature-fraction", type=float, default=0.1)
     ap.add_argument("--max-neg-windows", type=int, default=50_000_000)
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args()

@@ -58,8 +58,9 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--feature-fraction",
         type=float,
-        default=1.0,
-        help="share of features each tree searches (1 = all, like traincascade; lower is faster)",
+        default=0.1,
+        help="share of the features each tree searches, drawn at random per tree (default 0.1; 1 searches "
+        "them all like traincascade, about 10x slower)",
     )
     p.add_argument(
         "--max-neg-windows",

@@ -75,7 +75,7 @@ class TrainParams:
     acceptance_break: float = -1.0
     seed: int = 0
     workers: int = 1
-    feature_fraction: float = 1.0
+    feature_fraction: float = 0.1
     max_neg_windows: int = 50_000_000
 
     def validate(self) -> None:

@@ -159,7 +159,6 @@ def test_flat_positives_are_reported_and_left_out(shape_data: ShapeData, tmp_pat
         fh.write("flat.png 1 30 30 20 20\n")  # leaves the image: skipped
     with structlog.testing.capture_logs() as events:
         res = train_cascade([root / "info.dat"], root / "bg.txt", tmp_path / "f.xml", PARAMS, stop_after=1)
-    assert len(res.flat_positives) == 2 and all("flat" not in s for s in res.flat_positives[:0])
     assert res.flat_positives == [f"{root / 'info.dat'}:221#0", f"{root / 'info.dat'}:221#1"]
     assert len(res.skipped_boxes) == 1
     ev = next(e for e in events if e["event"] == "train_flat_positives")
