@@ -8,7 +8,7 @@ navdata bootstrap, a 30 Hz REF+PCMD loop with the drone hovering, and a TCP vide
 PaVE frames (no decoding, to keep the client cheap). Two runs: demo navdata (15 Hz) and full navdata
 (200 Hz), each with 30 frames/s H.264 at 640x360.
 
-Run: ``.venv/bin/python benchmarks/bench_sim.py [--seconds 10]`` (about 2 x (seconds + 6) s).
+Run: ``.venv/bin/python benchmarks/bench_sim.py [--seconds 10] [--hd]`` (about 2 or 3 x (seconds + 6) s).
 """
 
 from __future__ import annotations
@@ -43,7 +43,9 @@ def proc_cpu_s(pid: int) -> float:
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
-async def client(ports: tuple[int, int, int, int], demo: bool, seconds: float, pid: int) -> dict[str, float]:
+async def client(
+    ports: tuple[int, int, int, int], demo: bool, seconds: float, pid: int, hd: bool = False
+) -> dict[str, float]:
     at_port, nav_port, video_port, _ = ports
     loop = asyncio.get_running_loop()
     nav = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -68,6 +70,11 @@ async def client(ports: tuple[int, int, int, int], demo: bool, seconds: float, p
     send([at.config("general:navdata_demo", "TRUE" if demo else "FALSE")])
     await asyncio.sleep(0.1)
     send([at.ctrl(at.CTRL_ACK)])
+    if hd:  # 720p needs multiconfig: CONFIG_IDS right before the session-scoped key
+        await asyncio.sleep(0.1)
+        send([at.config_ids("4a1d0c3e", "6a7e5f21", "9c0b1d7a"), at.config("video:video_codec", 131)])
+        await asyncio.sleep(0.1)
+        send([at.ctrl(at.CTRL_ACK)])
     reader, writer = await asyncio.open_connection(HOST, video_port)
     parser = PaveParser()
     counts = {"navdata": 0.0, "frames": 0.0}
@@ -107,7 +114,7 @@ async def client(ports: tuple[int, int, int, int], demo: bool, seconds: float, p
     return rates
 
 
-def run(demo: bool, seconds: float) -> None:
+def run(demo: bool, seconds: float, hd: bool = False) -> None:
     ports = (
         free_port(socket.SOCK_DGRAM),
         free_port(socket.SOCK_DGRAM),
@@ -124,14 +131,14 @@ def run(demo: bool, seconds: float) -> None:
     )
     start = time.monotonic()
     try:
-        rates = asyncio.run(client(ports, demo, seconds, child.pid))
+        rates = asyncio.run(client(ports, demo, seconds, child.pid, hd))
     finally:
         child.send_signal(signal.SIGTERM)
         child.wait(10)
     wall = time.monotonic() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    mode = "demo 15 Hz" if demo else "full 200 Hz"
+    mode = ("demo 15 Hz" if demo else "full 200 Hz") + (", video 1280x720" if hd else ", video 640x360")
     print(
         f"navdata {mode}: simulator CPU {100 * rates['window_share']:.1f}% of one core in the "
         f"{seconds:.0f} s hover window (/proc); {100 * cpu / wall:.1f}% over the whole {wall:.1f} s run "
@@ -143,9 +150,12 @@ def run(demo: bool, seconds: float) -> None:
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--seconds", type=float, default=10.0, help="measured window per run (after 5 s settling)")
+    p.add_argument("--hd", action="store_true", help="also measure 720p video (video:video_codec 131)")
     args = p.parse_args()
     run(True, args.seconds)
     run(False, args.seconds)
+    if args.hd:
+        run(True, args.seconds, hd=True)
 
 
 if __name__ == "__main__":
