@@ -177,7 +177,7 @@ class RenderedScene:
 
 _SKIN_RGB = np.array(
     [
-        (243, 216, 199),
+        (238, 203, 182),
         (226, 188, 163),
         (205, 156, 124),
         (182, 133, 97),
@@ -278,11 +278,11 @@ class _Raster:
         alb: np.ndarray,
         hand: bool,
     ) -> None:
-        zs = self.z[sl]
-        zs[win] = z[win]
-        self.n[sl][win] = n[win]
-        self.alb[sl][win] = alb[win]
-        self.hand[sl][win] = hand
+        np.copyto(self.z[sl], z, where=win)
+        w3 = win[..., None]
+        np.copyto(self.n[sl], n, where=w3)
+        np.copyto(self.alb[sl], alb, where=w3)
+        np.copyto(self.hand[sl], hand, where=win)
 
     def capsule(self, c: Capsule, pal: Palette) -> None:
         ax, ay, az = (float(v) for v in c.a)
@@ -409,42 +409,43 @@ class _Raster:
         self._write(sl, win, z, n, alb, s.hand)
 
     def shade(
-        self, light: LightParams, rng: np.random.Generator
+        self, light: LightParams, rng: np.random.Generator, occlusion: bool = True
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Shade and downsample: premultiplied colour (h, w, 3), coverage (h, w), hand coverage (h, w)."""
         cov = np.isfinite(self.z)
-        if not cov.any():
-            zero = np.zeros((self.h, self.w))
-            return np.zeros((self.h, self.w, 3)), zero, zero
-        # skin blotches and pores: low-frequency and fine albedo variation
         gh, gw = cov.shape
-        cell = max(2.0, 0.06 * self.unit * self.ss)
-        sh, sw = max(2, int(gh / cell) + 2), max(2, int(gw / cell) + 2)
-        small = np.clip(128.0 + 50.0 * rng.normal(0.0, 1.0, size=(sh, sw)), 0, 255).astype(np.uint8)
-        low = cv2.resize(small, (gw, gh), interpolation=cv2.INTER_LINEAR_EXACT).astype(np.float64)
-        fine = rng.normal(0.0, 1.0, size=(gh, gw))
-        tex = 1.0 + 0.045 * (low - 128.0) / 50.0 + 0.018 * fine
-        self.alb *= tex[..., None]
-        lx, ly, lz = light.light_dir
-        n = self.n
-        lam = np.clip(n[..., 0] * lx + n[..., 1] * ly + n[..., 2] * lz, 0.0, 1.0)
-        hx, hy, hz = lx, ly, lz + 1.0
-        hl = math.sqrt(hx * hx + hy * hy + hz * hz)
-        nh = np.clip((n[..., 0] * hx + n[..., 1] * hy + n[..., 2] * hz) / hl, 0.0, 1.0)
-        zmin = float(self.z[cov].min())
-        zf = np.where(cov, self.z, zmin - 0.05 * self.unit)
-        rad = max(1, round(0.035 * self.unit * self.ss))
-        zb = _box_blur(_box_blur(zf, rad), rad)
-        ao = np.clip((zb - zf) / max(0.03 * self.unit, 0.5), 0.0, 1.0)
-        shade = light.ambient + light.diffuse * lam
-        col = self.alb * (shade * (1.0 - 0.55 * ao))[..., None]
-        # subsurface: skin in shadow turns warmer instead of grey
-        col += self.alb * ((1.0 - lam) * 0.1)[..., None] * np.array([0.5, 0.8, 1.35])
-        nh2 = nh * nh
-        nh4 = nh2 * nh2
-        nh8 = nh4 * nh4
-        col += (0.05 * (nh8 * nh8 * nh8 * nh4))[..., None]
-        col *= cov[..., None]
+        col = np.zeros((gh, gw, 3))
+        if cov.any():
+            idx = np.nonzero(cov)
+            # skin blotches and pores: low-frequency and fine albedo variation
+            cell = max(2.0, 0.06 * self.unit * self.ss)
+            sh, sw = max(2, int(gh / cell) + 2), max(2, int(gw / cell) + 2)
+            small = np.clip(128.0 + 50.0 * rng.normal(0.0, 1.0, size=(sh, sw)), 0, 255).astype(np.uint8)
+            low = cv2.resize(small, (gw, gh), interpolation=cv2.INTER_LINEAR_EXACT)[idx].astype(np.float64)
+            fine = rng.normal(0.0, 1.0, size=len(idx[0]))
+            alb = self.alb[idx] * (1.0 + 0.045 * (low - 128.0) / 50.0 + 0.018 * fine)[:, None]
+            lx, ly, lz = light.light_dir
+            n = self.n[idx]
+            lam = np.clip(n[:, 0] * lx + n[:, 1] * ly + n[:, 2] * lz, 0.0, 1.0)
+            hx, hy, hz = lx, ly, lz + 1.0
+            hl = math.sqrt(hx * hx + hy * hy + hz * hz)
+            nh = np.clip((n[:, 0] * hx + n[:, 1] * hy + n[:, 2] * hz) / hl, 0.0, 1.0)
+            shade = light.ambient + light.diffuse * lam
+            if occlusion:  # contact shadows where a part lies below its neighbours
+                zmin = float(self.z[idx].min())
+                zf = np.where(cov, self.z, zmin - 0.05 * self.unit)
+                rad = max(1, round(0.035 * self.unit * self.ss))
+                zb = _box_blur(_box_blur(zf, rad), rad)
+                ao = np.clip((zb[idx] - zf[idx]) / max(0.03 * self.unit, 0.5), 0.0, 1.0)
+                shade = shade * (1.0 - 0.55 * ao)
+            c = alb * shade[:, None]
+            # subsurface: skin in shadow turns warmer instead of grey
+            c += alb * ((1.0 - lam) * 0.1)[:, None] * np.array([0.5, 0.8, 1.35])
+            nh2 = nh * nh
+            nh4 = nh2 * nh2
+            nh8 = nh4 * nh4
+            c += (0.05 * (nh8 * nh8 * nh8 * nh4))[:, None]
+            col[idx] = c
         ss = self.ss
         h, w = self.h, self.w
 
@@ -505,10 +506,20 @@ def _bounds(geom: HandGeometry, hand_only: bool) -> tuple[float, float, float, f
     return min(xs), min(ys), max(xs), max(ys)
 
 
-def _rasterize(
-    subject: _Subject, width: int, height: int, light: LightParams
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple[int, int]] | None:
-    b = _bounds(subject.geom, hand_only=False)
+Layer = tuple[np.ndarray, np.ndarray, np.ndarray, int, int]
+"""Premultiplied colour (h, w, 3), coverage (h, w), hand coverage (h, w), top-left x0, y0."""
+
+
+def _raster_layer(
+    geom: HandGeometry,
+    subject: _Subject,
+    width: int,
+    height: int,
+    light: LightParams,
+    ss: int,
+    occlusion: bool,
+) -> Layer | None:
+    b = _bounds(geom, hand_only=False)
     if b is None:
         return None
     x0 = max(0, math.floor(b[0]) - 1)
@@ -517,16 +528,56 @@ def _rasterize(
     y1 = min(height, math.ceil(b[3]) + 2)
     if x1 <= x0 or y1 <= y0:
         return None
-    hand_b = _bounds(subject.geom, hand_only=True)
-    size = (hand_b[3] - hand_b[1]) if hand_b else (b[3] - b[1])
-    ss = 3 if size < 60 else 2
     r = _Raster(x0, y0, x1 - x0, y1 - y0, ss, subject.unit_px)
-    for s in subject.geom.slabs:
+    for s in geom.slabs:
         r.slab(s, subject.palette)
-    for c in subject.geom.capsules:
+    for c in geom.capsules:
         r.capsule(c, subject.palette)
-    col, cov, hand = r.shade(light, subject.rng)
-    return col, cov, hand, (x0, y0)
+    col, cov, hand = r.shade(light, subject.rng, occlusion)
+    return col, cov, hand, x0, y0
+
+
+def _rasterize(subject: _Subject, width: int, height: int, light: LightParams) -> list[Layer]:
+    """The subject as layers, back to front: arm, body and props at 1x, the hand supersampled.
+
+    The hand is always in front of its own forearm and of the body behind it, so painting the
+    layers in order is the same as one depth test, and the front layer's coverage is the hand mask.
+    """
+    g = subject.geom
+    hand = HandGeometry([c for c in g.capsules if c.hand], [s for s in g.slabs if s.hand])
+    rest = HandGeometry([c for c in g.capsules if not c.hand], [s for s in g.slabs if not s.hand])
+    layers: list[Layer] = []
+    if rest.capsules or rest.slabs:
+        back = _raster_layer(rest, subject, width, height, light, 1, occlusion=False)
+        if back is not None:
+            layers.append(back)
+    if hand.capsules or hand.slabs:
+        hb = _bounds(hand, hand_only=True)
+        size = hb[3] - hb[1] if hb is not None else 0.0
+        front = _raster_layer(hand, subject, width, height, light, 3 if size < 60 else 2, occlusion=True)
+        if front is not None:
+            layers.append(front)
+    return layers
+
+
+def _merge_layers(layers: list[Layer]) -> Layer | None:
+    """Layers painted in order into one layer over their common bounding box."""
+    if not layers:
+        return None
+    x0 = min(lay[3] for lay in layers)
+    y0 = min(lay[4] for lay in layers)
+    x1 = max(lay[3] + lay[1].shape[1] for lay in layers)
+    y1 = max(lay[4] + lay[1].shape[0] for lay in layers)
+    col = np.zeros((y1 - y0, x1 - x0, 3))
+    cov = np.zeros((y1 - y0, x1 - x0))
+    hand = np.zeros((y1 - y0, x1 - x0))
+    for c, a, hnd, lx, ly in layers:
+        h, w = a.shape
+        sl = (slice(ly - y0, ly - y0 + h), slice(lx - x0, lx - x0 + w))
+        col[sl] = col[sl] * (1.0 - a)[..., None] + c
+        hand[sl] = hand[sl] * (1.0 - a) + hnd
+        cov[sl] = cov[sl] * (1.0 - a) + a
+    return col, cov, hand, x0, y0
 
 
 # ---------------------------------------------------------------------------------------------
@@ -843,8 +894,9 @@ def tone_lut(gamma: float) -> np.ndarray:
     Cached: lighting draws gamma in steps of 0.005. Do not modify the returned array.
     """
     step = 1.0 / (_LUT_SIZE - 1)
-    vals = [min(255, max(0, round(math.pow(i * step, gamma) * 255.0))) for i in range(_LUT_SIZE)]
-    return np.array(vals, dtype=np.uint8)
+    pw = math.pow
+    vals = np.array([pw(i * step, gamma) for i in range(_LUT_SIZE)])
+    return np.clip(np.rint(vals * 255.0), 0, 255).astype(np.uint8)
 
 
 def tone(sig: np.ndarray, gamma: float, lut: np.ndarray | None = None) -> np.ndarray:
@@ -912,7 +964,7 @@ class Composition:
     """Background radiance (h, w, 3) float64, 0..1."""
     linear: np.ndarray
     """Background with the subject composited, (h, w, 3) float64."""
-    layer: tuple[np.ndarray, np.ndarray, np.ndarray, int, int] | None
+    layer: Layer | None
     """The subject alone: premultiplied colour, coverage, hand coverage, and its top-left (x0, y0)."""
     mask: np.ndarray
     subject_mask: np.ndarray
@@ -963,16 +1015,15 @@ def compose_scene(spec: SceneSpec) -> Composition:
             subject, target = _hand_subject(pose_name, spec, rng_pose, palette, roll, scale)
             handedness = "left" if pose_name in ("go", "v_shape", "little_finger") else "right"
     if subject is not None:
-        res = _rasterize(subject, w, h, light)
-        if res is not None:
-            col, cov, handcov, (x0, y0) = res
+        layers = _rasterize(subject, w, h, light)
+        for col, cov, handcov, x0, y0 in layers:
             ph, pw = cov.shape
             region = linear[y0 : y0 + ph, x0 : x0 + pw]
             region *= (1.0 - cov)[..., None]
             region += col
-            subject_mask[y0 : y0 + ph, x0 : x0 + pw] = cov >= 0.5
-            mask[y0 : y0 + ph, x0 : x0 + pw] = handcov >= 0.5
-            layer = (col, cov, handcov, x0, y0)
+            subject_mask[y0 : y0 + ph, x0 : x0 + pw] |= cov >= 0.5
+            mask[y0 : y0 + ph, x0 : x0 + pw] |= handcov >= 0.5
+        layer = _merge_layers(layers)
     return Composition(
         spec=spec,
         background=bg_linear,

@@ -56,7 +56,7 @@ def draw_lighting(kind: str, rng: np.random.Generator) -> LightParams:
         exposure = float(rng.uniform(0.92, 1.15))
         gamma = float(rng.uniform(0.85, 1.05))
         noise = float(rng.uniform(1.2, 3.0))
-        cast = float(rng.uniform(-0.06, 0.06))
+        cast = float(rng.uniform(-0.04, 0.06))
         tint = float(rng.uniform(-0.03, 0.03))
         ambient = float(rng.uniform(0.35, 0.5))
         falloff = float(rng.uniform(0.0, 0.15))
