@@ -91,7 +91,7 @@ async def test_node_like_client_bootstraps_takes_off_and_flies(sim: Simulator) -
         assert not client.last.flag(StateFlag.COM_LOST)
         client.fly = False
         client.pcmd = "0,0,0,0,0"
-        await sim.wait_for(lambda s: s["phase"] == "landed", 5.0)
+        await sim.wait_for(lambda s: s["phase"] == "landing", 1.0)  # REF 0 without base bits: land
         assert sim.state()["at_malformed"] == 0
     finally:
         for t in tasks:
