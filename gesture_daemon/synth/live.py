@@ -29,12 +29,14 @@ from gesture_daemon.synth.render import (
 )
 from gesture_daemon.synth.scene import BACKGROUNDS, LIGHTINGS, illumination_map
 
-BUCKET_RATIO = 1.08
-"""Sprites are cached at distances ``BUCKET_RATIO ** k`` metres and rescaled in between."""
+BUCKET_RATIO = 1.5
+"""Sprites are cached at distances ``BUCKET_RATIO ** k`` metres and rescaled in between (±22 %)."""
 MIN_DISTANCE_M = 0.2
 MAX_DISTANCE_M = 8.0
 NOISE_BANK = 8
-PAD_PX = 16
+PAD_FRACTION = 0.3
+"""Where a sprite touches the frame edge it is extended by this fraction of the frame (edge pixels
+repeated: the arm and torso simply continue), so rescaling and sway never open a gap."""
 
 
 @dataclass(frozen=True)
@@ -67,7 +69,8 @@ class OperatorCamera:
     ``frame(gesture, lighting, background, distance_m, t_s)`` returns BGR uint8 (height, width, 3).
     ``gesture`` is one of ``config.GESTURES``, ``"none"`` (or None), ``"other"`` or an
     ``OTHER_POSES`` name. The first frame of a new gesture/lighting/background/distance bucket
-    renders a sprite (tens of milliseconds); later frames only paste it. :meth:`warm` renders ahead.
+    renders a sprite (0.1-0.3 s); later frames only rescale and paste it (about 1-5 ms). Buckets are
+    50 % apart, so a drone flying from 0.5 m to 3 m crosses about five; :meth:`warm` renders them ahead.
     """
 
     def __init__(
@@ -77,6 +80,7 @@ class OperatorCamera:
         seed: int = 0,
         anchor: tuple[float, float] = (0.5, 0.45),
         max_sprites: int = 64,
+        body: bool = True,
     ) -> None:
         if width % 2 or height % 2 or width < 32 or height < 32:
             raise SceneSpecError(f"camera size must be even and at least 32x32, got {width}x{height}")
@@ -85,6 +89,7 @@ class OperatorCamera:
         self.seed = seed
         self.anchor = anchor
         self.max_sprites = max(1, max_sprites)
+        self.body = body
         self._backdrops: dict[tuple[str, str], _Backdrop] = {}
         self._sprites: OrderedDict[tuple[str, str, str, int], _Sprite | None] = OrderedDict()
 
@@ -147,6 +152,7 @@ class OperatorCamera:
                 hand_scale=1.0,
                 degrade=False,
                 anchor=self.anchor,
+                body=self.body,
             )
             sprite = self._make_sprite(spec)
         self._sprites[key] = sprite
@@ -170,11 +176,12 @@ class OperatorCamera:
         color_raw = lut[idx].astype(np.float32)
         alpha_raw = cov.astype(np.float32)
         # extend the sprite where it touches the frame edge, so sway and rescaling leave no gap
+        pad = round(PAD_FRACTION * max(self.width, self.height))
         pads = (
-            PAD_PX if y0 == 0 else 0,
-            PAD_PX if y0 + h >= self.height else 0,
-            PAD_PX if x0 == 0 else 0,
-            PAD_PX if x0 + w >= self.width else 0,
+            pad if y0 == 0 else 0,
+            pad if y0 + h >= self.height else 0,
+            pad if x0 == 0 else 0,
+            pad if x0 + w >= self.width else 0,
         )
         color = np.asarray(cv2.copyMakeBorder(color_raw, *pads, cv2.BORDER_REPLICATE), dtype=np.float32)
         alpha = np.asarray(cv2.copyMakeBorder(alpha_raw, *pads, cv2.BORDER_REPLICATE), dtype=np.float32)[
