@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from gesture_daemon.vision.cascade import HaarFeature, HaarRect, window_integrals
+from gesture_daemon.vision.cascade import VARIANCE_GATE, HaarFeature, HaarRect, window_integrals
 
 __all__ = ["FeatureMode", "FeaturePool", "SampleIntegrals", "enumerate_features", "sample_integrals"]
 
@@ -151,6 +151,7 @@ class SampleIntegrals:
     rows: NDArray[np.int32]
     vnf: NDArray[np.float32]
     sigma: NDArray[np.float64]
+    gate_ok: NDArray[np.bool_]  # the detector's variance gate, in its own arithmetic (sigma > 10)
 
     @property
     def n(self) -> int:
@@ -178,7 +179,8 @@ def sample_integrals(windows: NDArray[np.uint8], tilted: bool) -> SampleIntegral
     pos = nf > 0
     vnf = np.where(pos, 1.0 / np.sqrt(np.where(pos, nf, 1.0)), 1.0).astype(np.float32)
     sigma = np.sqrt(np.maximum(nf, 0.0)) / area
-    return SampleIntegrals(rows, vnf, sigma)
+    gate_ok = pos & (area * vnf.astype(np.float64) < VARIANCE_GATE)
+    return SampleIntegrals(rows, vnf, sigma, gate_ok)
 
 
 class FeaturePool:

@@ -315,7 +315,7 @@ def train_cascade(
     if pos.windows.shape[0] == 0:
         raise UserInputError("no positive samples: the info files list no usable boxes")
     psi = sample_integrals(pos.windows, tilted=False)
-    flat = psi.sigma <= FLAT_SIGMA
+    flat = ~psi.gate_ok  # sigma <= 10: the detector's variance gate rejects these windows
     flat_sources = [s for s, f in zip(pos.sources, flat, strict=True) if f]
     if flat_sources:
         log.warning(
@@ -342,6 +342,7 @@ def train_cascade(
 
     sdir = stages_dir(out_path)
     stages, meta = _resume(sdir, params, pool)
+    stages = stages[: params.num_stages]
     resumed = len(stages)
     sdir.mkdir(parents=True, exist_ok=True)
     if meta is None:

@@ -21,7 +21,10 @@ def background(rng: np.random.Generator, h: int, w: int) -> np.ndarray:
     for _ in range(14):
         c = int(rng.integers(0, 256))
         x, y = int(rng.integers(0, w)), int(rng.integers(0, h))
-        if rng.random() < 0.5:
+        if rng.random() < 0.3:  # distractors: discs and rings without the object's hole and stem
+            r = int(rng.integers(4, 20))
+            cv2.circle(img, (x, y), r, c, -1 if rng.random() < 0.5 else max(1, r // 3))
+        elif rng.random() < 0.5:
             cv2.rectangle(img, (x, y), (x + int(rng.integers(5, 60)), y + int(rng.integers(5, 60))), c, -1)
         else:
             end = (int(rng.integers(0, w)), int(rng.integers(0, h)))

@@ -49,16 +49,16 @@ def test_a_run_writes_a_cascade_and_one_json_line_per_stage(shape_data: ShapeDat
     cmd = [
         sys.executable, "-m", "gesture_daemon.cli", "train",
         "--info", str(shape_data.info), "--bg", str(shape_data.bg), "--out", str(out),
-        "--width", "16", "--height", "16", "--num-pos", "150", "--num-neg", "200", "--stages", "2",
+        "--width", "16", "--height", "16", "--num-pos", "150", "--num-neg", "200", "--stages", "20", "--max-neg-windows", "1500000",
         "--feature-fraction", "0.3", "--workers", "1",
     ]  # fmt: skip
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300, check=False)
     assert proc.returncode == 0, proc.stderr
     lines = [json.loads(ln) for ln in proc.stdout.splitlines() if ln.startswith("{")]
     done = [e for e in lines if e["event"] == "train_stage_done"]
-    assert [e["stage"] for e in done] == [0, 1]
+    assert len(done) >= 2 and [e["stage"] for e in done] == list(range(len(done)))
     assert {"stage", "hit_rate", "false_alarm", "weak_count", "acceptance_ratio", "seconds"} <= set(done[0])
-    assert "wrote" in proc.stderr and "2 stages" in proc.stderr
+    assert f"wrote {out}: {len(done)} stages" in proc.stderr
     assert "\r" not in proc.stderr  # no progress line when stderr is not a terminal
     assert not cv2.CascadeClassifier(str(out)).empty()
     assert (out.parent / "shape.xml.stages" / "stage_01.xml").is_file()

@@ -53,6 +53,7 @@ def test_sigma_and_norm_factor_follow_the_normrect() -> None:
     wins[3, 0, :] = 255  # the one-pixel border lies outside the normrect
     si = sample_integrals(wins, tilted=False)
     np.testing.assert_allclose(si.sigma, [0, 5, 10, 30])
+    assert list(si.gate_ok) == [False, False, False, True]  # the gate needs sigma > 10
     assert si.vnf[0] == 1.0
     np.testing.assert_allclose(si.vnf[1:], 1 / (18 * 18 * np.array([5.0, 10.0, 30.0])), rtol=1e-6)
 

@@ -18,8 +18,17 @@ from gesture_daemon.vision.cascade import CascadeEvaluator, load_cascade
 
 from .conftest import ShapeData, background
 
+# 20 stages asked for; the run ends after a few, when 3M scanned windows no longer yield half of the
+# wanted negatives (this easy problem's stages reject far more than half of the windows each)
 PARAMS = TrainParams(
-    width=16, height=16, num_pos=180, num_neg=300, num_stages=5, feature_fraction=0.3, seed=3
+    width=16,
+    height=16,
+    num_pos=180,
+    num_neg=300,
+    num_stages=20,
+    feature_fraction=0.3,
+    seed=3,
+    max_neg_windows=3_000_000,
 )
 
 
@@ -119,7 +128,11 @@ def test_one_structured_line_per_stage(trained: Trained) -> None:
         assert e["seconds"] >= 0
     ratios = [e["acceptance_ratio"] for e in done]
     assert ratios == sorted(ratios, reverse=True), "bootstrapping must make negatives ever harder to find"
-    assert trained.result.stop_reason == "num_stages"
+    assert trained.result.stop_reason == "negatives_exhausted"
+    stopped = next(e for e in trained.events if e["event"] == "train_negatives_exhausted")
+    assert (
+        stopped["stage"] == len(done) and stopped["found"] < 150 and stopped["windows_scanned"] >= 3_000_000
+    )
 
 
 def test_resume_continues_from_saved_stages_and_matches_an_uninterrupted_run(
@@ -132,10 +145,17 @@ def test_resume_continues_from_saved_stages_and_matches_an_uninterrupted_run(
     with structlog.testing.capture_logs() as events:
         second = train_cascade([shape_data.info], shape_data.bg, out, PARAMS)
     assert second.resumed_stages == 2
-    assert [r.stage for r in second.reports] == [2, 3, 4]
+    n = len(trained.result.cascade.stages)
+    assert [r.stage for r in second.reports] == list(range(2, n))
     started = next(e for e in events if e["event"] == "train_started")
     assert started["resumed_stages"] == 2
     assert out.read_text() == trained.out.read_text()
+    third = train_cascade([shape_data.info], shape_data.bg, out, PARAMS)  # nothing left to do
+    assert third.resumed_stages == n and third.reports == [] and out.read_text() == trained.out.read_text()
+    two = TrainParams(**{**PARAMS.__dict__, "num_stages": 2})  # fewer stages: the first ones, untouched
+    fewer = train_cascade([shape_data.info], shape_data.bg, out, two)
+    assert len(fewer.cascade.stages) == 2 and fewer.reports == []
+    assert load_cascade(out) == load_cascade(trained.out).truncated(2).compacted()
 
 
 def test_resume_refuses_different_parameters(shape_data: ShapeData, tmp_path: Path) -> None:
