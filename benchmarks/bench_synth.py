@@ -30,9 +30,11 @@ def main() -> None:
     sample = plan[::step][: args.count]
 
     t0 = time.perf_counter()
+    c0 = time.process_time()
     for job in sample:
         render_scene(job.spec)
     single = len(sample) / (time.perf_counter() - t0)
+    cpu_per_image = (time.process_time() - c0) / len(sample)
 
     workers = args.workers or (os.cpu_count() or 1)
     with tempfile.TemporaryDirectory() as tmp:
@@ -48,7 +50,15 @@ def main() -> None:
         cam.frame("palm", "well_lit", "cluttered", 1.0, i / 30.0)
         times.append(time.perf_counter() - t0)
 
-    print(f"render_scene, 1 process:        {single:6.1f} images/s  ({1000 / single:.0f} ms/image)")
+    try:
+        load = os.getloadavg()[0]
+    except OSError:
+        load = float("nan")
+    print(f"load average (1 min) while measuring: {load:.1f} on {os.cpu_count()} cores")
+    print(
+        f"render_scene, 1 process:        {single:6.1f} images/s  ({1000 / single:.0f} ms/image wall, "
+        f"{1000 * cpu_per_image:.0f} ms CPU)"
+    )
     print(
         f"write_dataset, {workers} workers:      {parallel:6.1f} images/s  (JPEG files, info.dat, manifest)"
     )
@@ -56,6 +66,7 @@ def main() -> None:
         f"paper-sized dataset ({total} images): {total / single / 60:5.1f} min in 1 process, "
         f"{total / parallel / 60:5.1f} min with {workers} workers"
     )
+    print(f"  CPU-bound estimate on {workers} idle cores: {total * cpu_per_image / workers / 60:5.1f} min")
     print(
         f"OperatorCamera.frame 640x360:   median {1000 * statistics.median(times):.2f} ms, "
         f"p95 {1000 * sorted(times)[int(0.95 * len(times))]:.2f} ms (cached sprite)"

@@ -222,3 +222,19 @@ def test_h264_roundtrip_is_lossy_and_deterministic() -> None:
     diff = np.abs(a.astype(np.int16) - img.astype(np.int16))
     assert 0.5 < diff.mean() < 12.0  # changed, but still the same picture
     assert np.abs(h264_roundtrip(img, 18).astype(np.int16) - img).mean() < diff.mean()
+
+
+def test_same_bytes_in_a_fresh_process() -> None:
+    import subprocess
+    import sys
+
+    code = (
+        "import hashlib; from gesture_daemon.synth.render import SceneSpec, render_scene; "
+        "print(hashlib.sha256(render_scene(SceneSpec('go', 'dim', 'cluttered', 2.0, seed=31337)).image.tobytes())"
+        ".hexdigest())"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=120
+    )
+    here = _digest(render_scene(SceneSpec("go", "dim", "cluttered", 2.0, seed=31337)).image)
+    assert out.stdout.strip() == here
