@@ -377,6 +377,10 @@ def plan_dataset(
     return jobs
 
 
+def _init_worker() -> None:
+    cv2.setNumThreads(1)  # one process per core already; no nested thread pools
+
+
 def _render_job(job: tuple[str, str, SceneSpec, int]) -> tuple[str, str, dict[str, Any]]:
     out_dir, relpath, spec, jpeg_quality = job
     scene = render_scene(spec)
@@ -426,8 +430,9 @@ def _results(
         for t in tasks:
             yield _render_job(t)
         return
-    ctx = multiprocessing.get_context("spawn" if sys.platform == "darwin" else "fork")
-    with ctx.Pool(workers) as pool:
+    # spawn, not fork: a forked OpenCV or libx264 thread pool can hang in the child
+    ctx = multiprocessing.get_context("spawn")
+    with ctx.Pool(workers, initializer=_init_worker) as pool:
         chunk = max(1, min(16, len(tasks) // (workers * 8)))
         yield from pool.imap(_render_job, tasks, chunksize=chunk)
 
