@@ -271,15 +271,16 @@ class NegativeSampler:
             )
             off = (int(rng.integers(0, step)), int(rng.integers(0, step)))
             ii = integral_images(level, tilted=tilted)
-            xs = np.arange(off[0], w_k - self.width + 1, step, dtype=np.intp)
-            ys = np.arange(off[1], h_k - self.height + 1, step, dtype=np.intp)
-            if xs.size == 0 or ys.size == 0:
-                continue
-            gx, gy = (a.ravel() for a in np.meshgrid(xs, ys))
             if evaluator is None:
+                xs = np.arange(off[0], w_k - self.width + 1, step, dtype=np.intp)
+                ys = np.arange(off[1], h_k - self.height + 1, step, dtype=np.intp)
+                gx, gy = (a.ravel() for a in np.meshgrid(xs, ys))
                 ok = _variance_ok(ii, gy * ii.stride + gx, self.width, self.height)
             else:
-                ok = evaluator.evaluate_integral(ii, gy * ii.stride + gx).accepted
+                gx, gy, res = evaluator.scan(level, step=step, offset=off, ii=ii)
+                ok = res.accepted
+            if gx.size == 0:
+                continue
             consumed += int(gx.size)
             hits = np.flatnonzero(ok)
             accepted += int(hits.size)

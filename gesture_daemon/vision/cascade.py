@@ -24,7 +24,7 @@ import xml.etree.ElementTree as ET
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import cv2
 import numpy as np
@@ -500,6 +500,45 @@ def window_integrals(
 # Evaluator
 
 
+class _Grid(NamedTuple):
+    """Window origins ``first + (j * step) * stride + i * step`` for j < rows, i < cols (row-major)."""
+
+    first: int
+    step: int
+    stride: int
+    rows: int
+    cols: int
+
+
+def _corner_values(
+    src: NDArray[Any], offsets: NDArray[np.intp], origins: NDArray[np.intp], grid: _Grid | None
+) -> NDArray[Any]:
+    """``src[offset + origin]`` for every offset (rows) and window (columns)."""
+    if grid is None:
+        return src[offsets[:, None] + origins[None, :]]
+    item = src.itemsize
+    if offsets.size:
+        lo = grid.first + int(offsets.min())
+        hi = (
+            grid.first
+            + int(offsets.max())
+            + (grid.rows - 1) * grid.step * grid.stride
+            + (grid.cols - 1) * grid.step
+        )
+        if lo < 0 or hi >= src.size:
+            raise ValueError("grid windows reach outside the integral image")
+    out = np.empty((offsets.size, grid.rows * grid.cols), dtype=src.dtype)
+    for k, off in enumerate(offsets):
+        view = np.lib.stride_tricks.as_strided(
+            src[grid.first + int(off) :],
+            shape=(grid.rows, grid.cols),
+            strides=(grid.step * grid.stride * item, grid.step * item),
+            writeable=False,
+        )
+        out[k] = view.reshape(-1)
+    return out
+
+
 class CascadeResult(NamedTuple):
     """Per-window outcome. ``stage_sums[i, s]`` is NaN for stages window ``i`` never reached."""
 
@@ -591,14 +630,15 @@ class CascadeEvaluator:
         return offs
 
     def _norm_factors(
-        self, ii: IntegralImages, origins: NDArray[np.intp]
+        self, ii: IntegralImages, origins: NDArray[np.intp], grid: _Grid | None = None
     ) -> tuple[NDArray[np.float32], NDArray[np.bool_]]:
         st = ii.stride
         w, h = self.width - 2, self.height - 2
-        p0 = origins + (st + 1)
-        corners = (p0, p0 + w, p0 + h * st, p0 + h * st + w)
-        valsum = ii.sum[corners[0]] - ii.sum[corners[1]] - ii.sum[corners[2]] + ii.sum[corners[3]]
-        valsq = ii.sqsum[corners[0]] - ii.sqsum[corners[1]] - ii.sqsum[corners[2]] + ii.sqsum[corners[3]]
+        corners = np.array([st + 1, st + 1 + w, (h + 1) * st + 1, (h + 1) * st + 1 + w], dtype=np.intp)
+        s4 = _corner_values(ii.sum, corners, origins, grid)
+        q4 = _corner_values(ii.sqsum, corners, origins, grid)
+        valsum = s4[0] - s4[1] - s4[2] + s4[3]
+        valsq = q4[0] - q4[1] - q4[2] + q4[3]
         area = float(w * h)
         vs = valsum.astype(np.float64)
         nf = area * valsq - vs * vs
@@ -614,6 +654,7 @@ class CascadeEvaluator:
         origins: NDArray[np.intp],
         features: NDArray[np.intp],
         vnf: NDArray[np.float32],
+        grid: _Grid | None = None,
     ) -> NDArray[np.float32]:
         """Normalised values (len(features), len(origins)) in OpenCV's float32 arithmetic.
 
@@ -632,7 +673,7 @@ class CascadeEvaluator:
                 raise ValueError("tilted feature evaluated without a tilted integral image")
             f = features[rows]
             corner = offs[f].reshape(-1)  # (k*12,): rect-major, 4 corners each
-            g = src[corner[:, None] + origins[None, :]].reshape(f.size, 3, 4, origins.size)
+            g = _corner_values(src, corner, origins, grid).reshape(f.size, 3, 4, origins.size)
             sums = (g[:, :, 0] - g[:, :, 1] - g[:, :, 2] + g[:, :, 3]).astype(np.float32)
             w = self._weights[f]
             raw = w[:, 0, None] * sums[:, 0] + w[:, 1, None] * sums[:, 1]
@@ -644,9 +685,17 @@ class CascadeEvaluator:
         return out
 
     def evaluate_integral(
-        self, ii: IntegralImages, origins: NDArray[np.intp], n_stages: int | None = None
+        self,
+        ii: IntegralImages,
+        origins: NDArray[np.intp],
+        n_stages: int | None = None,
+        grid: _Grid | None = None,
     ) -> CascadeResult:
-        """Evaluate the windows whose top-left corners are ``origins`` (flat indices into ``ii``)."""
+        """Evaluate the windows whose top-left corners are ``origins`` (flat indices into ``ii``).
+
+        ``grid`` (from ``scan``) says the origins form a regular grid; the variance gate and the first
+        stage then read the integral images through strided views instead of gathers.
+        """
         if self.needs_tilted and ii.tilted is None:
             raise ValueError("this cascade has tilted features: pass integral images with tilted sums")
         origins = np.asarray(origins, dtype=np.intp)
@@ -654,13 +703,16 @@ class CascadeEvaluator:
         n = len(origins)
         sums = np.full((n, len(plans)), np.nan, dtype=np.float64)
         passed = np.zeros(n, dtype=np.intp)
-        vnf, ok = self._norm_factors(ii, origins)
+        vnf, ok = self._norm_factors(ii, origins, grid)
         alive = np.flatnonzero(ok)
         for si, plan in enumerate(plans):
             if alive.size == 0:
                 break
-            orig = origins[alive]
-            vals = self.feature_values(ii, orig, plan.features, vnf[alive])
+            if si == 0 and grid is not None and alive.size > 0.9 * n:
+                # (nearly) every grid window passed the gate: strided reads beat gathers
+                vals = self.feature_values(ii, origins, plan.features, vnf, grid)[:, alive]
+            else:
+                vals = self.feature_values(ii, origins[alive], plan.features, vnf[alive])
             total = np.zeros(alive.size, dtype=np.float64)
             cols = np.arange(alive.size)
             for left, right, feat, thr, leaves in plan.trees:
@@ -730,7 +782,10 @@ class CascadeEvaluator:
         ys = np.arange(offset[1], rows - self.height + 1, step, dtype=np.intp)
         mx, my = np.meshgrid(xs, ys)
         gx, gy = mx.ravel(), my.ravel()
-        return gx, gy, self.evaluate_integral(ii, gy * ii.stride + gx, n_stages)
+        grid: _Grid | None = None
+        if xs.size and ys.size:
+            grid = _Grid(int(offset[1]) * ii.stride + int(offset[0]), step, ii.stride, ys.size, xs.size)
+        return gx, gy, self.evaluate_integral(ii, gy * ii.stride + gx, n_stages, grid)
 
 
 def cascade_from_parts(

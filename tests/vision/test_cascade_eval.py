@@ -118,6 +118,12 @@ def test_scan_agrees_with_window_evaluation_and_with_opencv_positions() -> None:
     np.testing.assert_array_equal(res.accepted, alone.accepted)
     np.testing.assert_array_equal(res.stage_sums, alone.stage_sums)
     assert 0 < res.accepted.sum() < len(xs)
+    for step, offset in ((2, (1, 0)), (3, (2, 1)), (4, (0, 3))):  # strided grids read like gathers
+        gx, gy, sub = ev.scan(img, step=step, offset=offset)
+        assert gx.min() == offset[0] and gy.min() == offset[1] and gx.max() <= 104 - 24
+        pick = (gy - 0) * (104 - 24 + 1) + gx
+        np.testing.assert_array_equal(sub.accepted, res.accepted[pick])
+        np.testing.assert_array_equal(sub.stage_sums, res.stage_sums[pick])
 
 
 def test_tilted_integrals_of_batches_equal_opencvs() -> None:
