@@ -52,7 +52,11 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--preview", type=Path, default=None, metavar="FILE.png", help="also write a contact sheet"
     )
-    p.add_argument("--force", action="store_true", help="write into a folder that already holds a dataset")
+    p.add_argument(
+        "--force",
+        action="store_true",
+        help="write into a folder that already holds a dataset (older images not in the new lists stay on disk)",
+    )
     p.set_defaults(func=run)
 
 

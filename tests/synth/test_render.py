@@ -238,3 +238,18 @@ def test_same_bytes_in_a_fresh_process() -> None:
     )
     here = _digest(render_scene(SceneSpec("go", "dim", "cluttered", 2.0, seed=31337)).image)
     assert out.stdout.strip() == here
+
+
+# Golden digests: the promise is "same seed, same bytes on any machine". If one of these fails after a
+# deliberate change to the renderer, update it in the same commit; if it fails on another machine with
+# the same code, something in the pipeline is CPU- or build-dependent and that is a bug.
+GOLDEN = {
+    False: "5dd90d7913778c82fe1db3dbfbe25e8cf13fbd94a406b1c4964eb3d3ae79edc7",
+    True: "29fa9b19bbf7a5b54050463793e36200081b44355fd1312b8388f970428d185f",
+}
+
+
+@pytest.mark.parametrize("compress", [False, True])
+def test_golden_digest(compress: bool) -> None:
+    scene = render_scene(SceneSpec("v_shape", "dim", "cluttered", 1.1, seed=2024, compress=compress))
+    assert _digest(scene.image) == GOLDEN[compress]
