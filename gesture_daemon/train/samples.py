@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from gesture_daemon.errors import UserInputError
-from gesture_daemon.vision.cascade import CascadeEvaluator, integral_images
+from gesture_daemon.vision.cascade import VARIANCE_GATE, CascadeEvaluator, IntegralImages, integral_images
 
 __all__ = [
     "InfoEntry",
@@ -297,11 +297,8 @@ class NegativeSampler:
         return NegativeBatch(arr, consumed, accepted, exhausted=n_kept < count)
 
 
-def _variance_ok(ii: object, origins: NDArray[np.intp], width: int, height: int) -> NDArray[np.bool_]:
+def _variance_ok(ii: IntegralImages, origins: NDArray[np.intp], width: int, height: int) -> NDArray[np.bool_]:
     """The detector's variance gate alone (sigma > 10 over the normrect), for the first stage."""
-    from gesture_daemon.vision.cascade import VARIANCE_GATE, IntegralImages
-
-    assert isinstance(ii, IntegralImages)
     st = ii.stride
     w, h = width - 2, height - 2
     p0 = origins + (st + 1)
