@@ -437,6 +437,15 @@ def _results(
         yield from pool.imap(_render_job, tasks, chunksize=chunk)
 
 
+def _collect(
+    tasks: list[tuple[str, str, SceneSpec, int]], workers: int, progress: Callable[[int], None] | None
+) -> Iterator[tuple[str, str, dict[str, Any]]]:
+    for result in _results(tasks, workers):
+        if progress is not None:
+            progress(1)
+        yield result
+
+
 def write_dataset(
     out_dir: Path | str,
     jobs: Sequence[Job],
@@ -463,7 +472,11 @@ def write_dataset(
     by_gesture: dict[str, list[tuple[Path | str, Sequence[Box]]]] = {g: [] for g in gestures_used}
     negatives: list[str] = []
     rows = []
-    for relpath, gesture, truth in _results(tasks, n_workers):
+    try:
+        results = list(_collect(tasks, n_workers, progress))
+    except OSError as err:
+        raise UserInputError(f"cannot write the dataset under {out}: {err}") from None
+    for relpath, gesture, truth in results:
         if gesture in GESTURES:
             box = truth["box"]
             rel_in_gesture = relpath.split("/", 1)[1]
@@ -474,8 +487,6 @@ def write_dataset(
             negatives.append(relpath.split("/", 1)[1])
             role = "negative"
         rows.append(manifest_row(relpath, role, truth))
-        if progress is not None:
-            progress(1)
     info_files = {}
     for g, entries in by_gesture.items():
         info = out / g / "info.dat"

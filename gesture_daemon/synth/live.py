@@ -19,6 +19,7 @@ import cv2
 import numpy as np
 
 from gesture_daemon.config import GESTURES
+from gesture_daemon.logs import get_logger
 from gesture_daemon.synth.render import (
     OTHER_POSES,
     SceneSpec,
@@ -156,6 +157,9 @@ class OperatorCamera:
             )
             sprite = self._make_sprite(spec)
         self._sprites[key] = sprite
+        get_logger("synth").debug(
+            "synth_sprite_rendered", gesture=gesture, lighting=lighting, background=background, bucket=bucket
+        )
         while len(self._sprites) > self.max_sprites:
             self._sprites.popitem(last=False)
         return sprite

@@ -176,3 +176,10 @@ def test_write_dataset_files_and_worker_independence(tmp_path: Path) -> None:
     assert len(negs) == 4 and all(p.exists() for p in negs)
     neg_rows = [r for r in rows if r["role"] == "negative"]
     assert {r["gesture"] for r in neg_rows} <= {"other", "none"} and all(r["box_x"] == "" for r in neg_rows)
+
+
+def test_write_dataset_into_a_file_is_a_user_error(tmp_path: Path) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    with pytest.raises(UserInputError, match="cannot create"):
+        write_dataset(blocker, plan_dataset(dict.fromkeys(GESTURES, 1), 0), workers=1)
