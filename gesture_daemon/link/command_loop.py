@@ -174,7 +174,6 @@ class CommandLoop:
     async def run(self) -> None:
         """Tick on schedule until ``stop()`` or cancellation; closes the socket on the way out."""
         await self.start()
-        self._stop.clear()
         start = self._clock()
         k = 0
         try:

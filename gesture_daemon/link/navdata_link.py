@@ -244,7 +244,6 @@ class NavdataLink:
     async def run(self) -> None:
         """Trigger, watch for silence and drive config timeouts until ``stop()`` or cancellation."""
         await self.start()
-        self._stop.clear()
         try:
             while not self._stop.is_set():
                 if self._failure is not None:

@@ -133,7 +133,6 @@ class VideoLink:
 
     async def run(self) -> None:
         """Connect, read, reconnect, until ``stop()`` or cancellation."""
-        self._stop.clear()
         while not self._stop.is_set():
             got_frames = await self._session()
             if self._stop.is_set():

@@ -83,6 +83,7 @@ class DroneModel:
     emergency: bool = False
     com_watchdog: bool = False
     ctrl_state: int = 2  # LANDED
+    ctrl_minor: int = 0
     battery_pct: int = 87
     altitude_mm: int = 0
     configs: list[tuple[str, str]] = field(default_factory=list)
@@ -126,6 +127,10 @@ class FakeDrone:
         self.talking = True
         self.answer_triggers = True
         self.takeoff_ticks = 3
+        self.ack_configs = True
+        self.ignore_ref = False
+        self.emergency_clearable = True
+        self._last_select = False
         self.triggers: list[tuple[bytes, tuple[str, int]]] = []
         self.at_log: list[ParsedAt] = []
         self.sequence = 0
@@ -171,6 +176,8 @@ class FakeDrone:
         if cmd.name == "CONFIG":
             key, value = cmd.args[0], cmd.args[1]
             m.configs.append((key, value))
+            if not self.ack_configs:
+                return
             if key == "general:navdata_demo":
                 m.demo_mode = value == "TRUE"
                 m.bootstrap = False
@@ -186,12 +193,18 @@ class FakeDrone:
         elif cmd.name == "REF":
             bits = cmd.int_arg(0)
             m.refs.append(bits)
-            if bits & REF_EMERGENCY_BIT:
-                m.emergency = not m.emergency if not m.flying else True
-                if m.emergency:
+            if self.ignore_ref:
+                return
+            select = bool(bits & REF_EMERGENCY_BIT)
+            if select and not self._last_select:  # the emergency bit acts on its rising edge
+                if not m.emergency:
+                    m.emergency = True
                     m.flying = False
                     m.ctrl_state = 2
-                return
+                    m.altitude_mm = 0
+                elif self.emergency_clearable:
+                    m.emergency = False
+            self._last_select = select
             if m.emergency:
                 return
             if bits & REF_TAKEOFF_BIT and not m.flying:
@@ -202,10 +215,21 @@ class FakeDrone:
                 m.flying = False
                 m.ctrl_state = 2
                 m.altitude_mm = 0
+                m.ctrl_minor = 0
+        elif cmd.name == "CALIB":
+            m.others.append("CALIB")
+            if m.flying and cmd.int_arg(0) == 0:
+                m.ctrl_minor = 12  # HOVERING_MAGNETO_CALIB
         else:
             m.others.append(cmd.name)
 
     # --- what the drone says --------------------------------------------------------------------
+    def fly(self) -> None:
+        """Put the drone in the air, hovering, out of bootstrap (as if another client flew it)."""
+        m = self.model
+        m.bootstrap, m.demo_mode = False, True
+        m.flying, m.ctrl_state, m.altitude_mm = True, 4, 900
+
     def state_word(self) -> int:
         m = self.model
         state = (1 << 23) | (1 << 24) | (1 << 25) | (1 << 26) | (1 << 27)
@@ -232,7 +256,7 @@ class FakeDrone:
         if not m.bootstrap:
             demo = Demo(
                 ctrl_state=m.ctrl_state,
-                ctrl_minor=0,
+                ctrl_minor=m.ctrl_minor,
                 battery_pct=m.battery_pct,
                 theta_mdeg=1500.0,
                 phi_mdeg=-2500.0,

@@ -1,0 +1,597 @@
+"""``gesture-daemon ctl COMMAND``: a manual remote for an operator, without the daemon.
+
+Owns: the operator commands (status, takeoff, land, hover, emergency, reset, ftrim, magneto-calib,
+led, config), what each one sends every tick, what navdata must show for it to count as confirmed,
+and the exit codes: 0 confirmed, 1 not confirmed (with a message saying what was seen), 2 bad
+arguments or an unreachable drone (no navdata within the timeout). Every command runs the real
+30 Hz ``CommandLoop`` with a ``NavdataLink``. Must not: hold protocol logic (``ardrone/``) or
+transport logic (``link/``).
+
+``land`` is the panic button: it sends the land REF from the very first tick, whether or not
+navdata ever arrives, for its whole timeout, and only then says it could not confirm.
+
+What each command sends per tick (besides the navdata link's CONFIG / CTRL / COMWDG)::
+
+    status          nothing else (prints navdata as JSON lines)
+    takeoff         REF take-off + PCMD hover, once navdata shows no emergency and the drone landed
+    land            REF land + PCMD hover from the first tick
+    hover           REF take-off + PCMD hover (flag 0), only if navdata shows the drone flying
+    emergency       REF with the emergency bit until navdata shows EMERGENCY, then REF land
+    reset           while navdata shows EMERGENCY: REF with bit 8 toggling on/off every few ticks
+    ftrim           AT*FTRIM on a few ticks, on the ground only (the drone has no FTRIM ack)
+    magneto-calib   AT*CALIB=0 (re-sent each second) with REF take-off + hover, in flight only
+    led ANIM        CONFIG leds:leds_anim through the ACK flow + AT*LED
+    config KEY VAL  CONFIG through the ACK flow
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import sys
+import time
+from collections import deque
+from collections.abc import Callable
+from typing import Any
+
+from gesture_daemon.ardrone import at
+from gesture_daemon.ardrone.at import AtCommand
+from gesture_daemon.ardrone.config_session import ConfigSession
+from gesture_daemon.ardrone.errors import CommandValueError
+from gesture_daemon.ardrone.navdata import ControlState, Navdata, StateFlag
+from gesture_daemon.commands.inspect import logs_to_stderr, navdata_json
+from gesture_daemon.config import DroneConfig, Settings, load_settings
+from gesture_daemon.errors import UserInputError
+from gesture_daemon.link.command_loop import CommandLoop
+from gesture_daemon.link.navdata_link import NavdataLink
+from gesture_daemon.logs import get_logger
+
+log = get_logger("commands.ctl")
+
+EXIT_OK = 0
+EXIT_NOT_CONFIRMED = 1
+EXIT_UNREACHABLE = 2
+
+LED_ANIMATIONS: tuple[str, ...] = (
+    "blinkGreenRed",
+    "blinkGreen",
+    "blinkRed",
+    "blinkOrange",
+    "snakeGreenRed",
+    "fire",
+    "standard",
+    "red",
+    "green",
+    "redSnake",
+    "blank",
+    "rightMissile",
+    "leftMissile",
+    "doubleMissile",
+    "frontLeftGreenOthersRed",
+    "frontRightGreenOthersRed",
+    "rearRightGreenOthersRed",
+    "rearLeftGreenOthersRed",
+    "leftGreenRightRed",
+    "leftRedRightGreen",
+    "blinkStandard",
+)
+
+DEFAULT_TIMEOUT_S = {"land": 15.0, "takeoff": 10.0, "status": 5.0}
+_FLYING_STATES = {ControlState.FLYING, ControlState.HOVERING, ControlState.TRANS_GOTOFIX}
+_RESET_TOGGLE_TICKS = 3
+_FTRIM_TICKS = 5
+_CALIB_RESEND_S = 1.0
+_HOVERING_MAGNETO_CALIB = 12
+
+
+def led_animation(text: str) -> int:
+    """An LED animation by id (0-20) or name (case-insensitive, e.g. ``blinkGreen``)."""
+    if text.isdigit():
+        anim = int(text)
+        if 0 <= anim < len(LED_ANIMATIONS):
+            return anim
+    else:
+        for i, name in enumerate(LED_ANIMATIONS):
+            if name.lower() == text.lower():
+                return i
+    raise UserInputError(
+        f"unknown LED animation {text!r}; use an id 0-{len(LED_ANIMATIONS) - 1} or one of "
+        + ", ".join(LED_ANIMATIONS)
+    )
+
+
+def is_flying(nav: Navdata) -> bool:
+    """Airborne and under control: the demo control state if present, else the FLYING state bit."""
+    if nav.demo is not None:
+        return nav.demo.ctrl_state in _FLYING_STATES
+    return nav.flag(StateFlag.FLYING)
+
+
+def is_landed(nav: Navdata) -> bool:
+    """On the ground: demo control state LANDED (or DEFAULT/INIT), else the FLYING bit clear."""
+    if nav.demo is not None:
+        return nav.demo.ctrl_state in (ControlState.LANDED, ControlState.DEFAULT, ControlState.INIT)
+    return not nav.flag(StateFlag.FLYING)
+
+
+def describe(nav: Navdata | None) -> str:
+    """A short human description of what navdata last showed."""
+    if nav is None:
+        return "no navdata"
+    parts = []
+    if nav.demo is not None:
+        parts.append(nav.demo.control_state_name)
+        parts.append(f"battery {nav.demo.battery_pct}%")
+        parts.append(f"altitude {nav.demo.altitude_mm / 1000:.2f} m")
+    else:
+        parts.append("flying bit set" if nav.flag(StateFlag.FLYING) else "flying bit clear")
+    if nav.flag(StateFlag.EMERGENCY):
+        parts.append("EMERGENCY")
+    if nav.flag(StateFlag.NAVDATA_BOOTSTRAP):
+        parts.append("bootstrap")
+    return ", ".join(parts)
+
+
+class Remote:
+    """The command loop and navdata link of one ctl run, plus the REF/PCMD state it sends.
+
+    ``ref_takeoff`` None sends no REF at all; ``pcmd`` None sends no PCMD. ``oneshots`` go out on the
+    next tick. ``emergency_pattern`` None keeps bit 8 clear; otherwise it is called with the tick
+    number and returns whether to set bit 8 on this tick.
+    """
+
+    def __init__(self, drone: DroneConfig, *, rate_hz: float | None = None, demo: bool = True) -> None:
+        self.drone = drone
+        self.ref_takeoff: bool | None = None
+        self.emergency_pattern: Callable[[int], bool] | None = None
+        self.pcmd: AtCommand | None = None
+        self.oneshots: deque[AtCommand] = deque(maxlen=64)
+        self.queue: asyncio.Queue[Navdata] = asyncio.Queue(maxsize=256)
+        self.total_packets = 0
+        self._changed = asyncio.Event()
+        self._tick = 0
+        self.nav = NavdataLink(
+            drone.host,
+            drone.navdata_port,
+            on_navdata=self._on_navdata,
+            local_port=drone.navdata_local_port,
+            demo=demo,
+            retrigger_s=drone.navdata_retrigger_s,
+            config_session=ConfigSession(
+                drone.session_id,
+                drone.profile_id,
+                drone.application_id,
+                ack_timeout_s=drone.config_ack_timeout_s,
+                max_attempts=drone.config_retries + 1,
+            ),
+        )
+        self.loop = CommandLoop(drone.host, drone.at_port, rate_hz or drone.command_rate_hz, self._produce)
+        self._tasks: list[asyncio.Task[None]] = []
+
+    @property
+    def latest(self) -> Navdata | None:
+        return self.nav.latest
+
+    def _on_navdata(self, nav: Navdata, now: float) -> None:
+        if self.queue.full():
+            self.queue.get_nowait()  # newest wins
+        self.queue.put_nowait(nav)
+        self.total_packets += 1
+        self._changed.set()
+
+    def _produce(self, now: float) -> list[AtCommand]:
+        self._tick += 1
+        cmds = self.nav.pending_commands()
+        while self.oneshots:
+            cmds.append(self.oneshots.popleft())
+        if self.ref_takeoff is not None or self.emergency_pattern is not None:
+            emergency = self.emergency_pattern(self._tick) if self.emergency_pattern is not None else False
+            cmds.append(at.ref(bool(self.ref_takeoff), emergency))
+        if self.pcmd is not None:
+            cmds.append(self.pcmd)
+        return cmds
+
+    async def __aenter__(self) -> Remote:
+        await self.nav.start()
+        try:
+            await self.loop.start()
+        except OSError as err:
+            self.nav.close()
+            raise UserInputError(f"cannot open the AT socket to {self.drone.host}: {err.strerror}") from None
+        self._tasks = [asyncio.create_task(self.nav.run()), asyncio.create_task(self.loop.run())]
+        return self
+
+    async def __aexit__(self, *exc: object) -> None:
+        self.loop.stop()
+        self.nav.stop()
+        results = await asyncio.gather(*self._tasks, return_exceptions=True)
+        for r in results:
+            if isinstance(r, BaseException) and not isinstance(r, asyncio.CancelledError):
+                raise r
+
+    def _check_tasks(self) -> None:
+        for task in self._tasks:
+            if task.done() and not task.cancelled():
+                err = task.exception()
+                if err is not None:
+                    raise err
+
+    async def wait_for(self, predicate: Callable[[Navdata], bool], deadline: float) -> Navdata | None:
+        """The first navdata (the latest, or one arriving later) satisfying ``predicate`` before ``deadline``."""
+        while True:
+            self._check_tasks()
+            latest = self.latest
+            if latest is not None and predicate(latest):
+                return latest
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                return None
+            self._changed.clear()
+            try:
+                await asyncio.wait_for(self._changed.wait(), min(remaining, 0.25))
+            except TimeoutError:
+                continue
+
+    async def settle(self, limit_s: float = 1.0) -> None:
+        """Before leaving: let a CONFIG handshake finish (ACK cleared) and the last commands go out."""
+        end = time.monotonic() + limit_s
+        while time.monotonic() < end and not self.nav.config.idle:
+            await asyncio.sleep(self.loop.period_s)
+        await asyncio.sleep(2 * self.loop.period_s)
+
+    async def first_navdata(self, deadline: float) -> Navdata | None:
+        return await self.wait_for(lambda nav: True, deadline)
+
+
+# -- the commands --------------------------------------------------------------------------------
+
+
+class Outcome:
+    """Exit code and message of one command."""
+
+    def __init__(self, code: int, message: str) -> None:
+        self.code = code
+        self.message = message
+
+
+def _unreachable(drone: DroneConfig, timeout_s: float) -> Outcome:
+    return Outcome(
+        EXIT_UNREACHABLE,
+        f"no navdata from {drone.host}:{drone.navdata_port} within {timeout_s:g} s: "
+        "is the drone on, and is this machine on its WiFi?",
+    )
+
+
+async def _cmd_status(r: Remote, args: argparse.Namespace, deadline: float) -> Outcome:
+    printed = 0
+    while args.count is None or printed < args.count:
+        # the first packet must come before the deadline; later, with --count, a silence as long
+        # as the timeout ends the wait (without --count we wait for the drone until interrupted)
+        if printed == 0:
+            wait: float | None = max(0.0, deadline - time.monotonic())
+        else:
+            wait = args.timeout if args.count is not None else None
+        try:
+            nav = await asyncio.wait_for(r.queue.get(), wait)
+        except TimeoutError:
+            if printed == 0:
+                return _unreachable(r.drone, args.timeout)
+            return Outcome(EXIT_NOT_CONFIRMED, f"navdata stopped after {printed} packets")
+        print(json.dumps(navdata_json(nav), allow_nan=False), flush=True)
+        printed += 1
+    return Outcome(EXIT_OK, "")
+
+
+async def _cmd_takeoff(r: Remote, args: argparse.Namespace, deadline: float) -> Outcome:
+    nav = await r.first_navdata(deadline)
+    if nav is None:
+        return _unreachable(r.drone, args.timeout)
+    if nav.flag(StateFlag.EMERGENCY):
+        return Outcome(EXIT_NOT_CONFIRMED, "the drone is in emergency: run `gesture-daemon ctl reset` first")
+    if is_flying(nav):
+        r.ref_takeoff, r.pcmd = True, at.hover()
+        return Outcome(EXIT_OK, f"already flying ({describe(nav)})")
+    r.ref_takeoff, r.pcmd = True, at.hover()
+    log.info("ctl_takeoff_sent")
+    done = await r.wait_for(is_flying, deadline)
+    if done is None:
+        # not confirmed: do not leave a half-started take-off behind
+        r.ref_takeoff = False
+        await asyncio.sleep(0.5)
+        return Outcome(
+            EXIT_NOT_CONFIRMED,
+            f"take-off not confirmed within {args.timeout:g} s (last seen: {describe(r.latest)}); sent land",
+        )
+    return Outcome(
+        EXIT_OK,
+        f"take-off confirmed ({describe(done)}); the drone now hovers on its own: "
+        "`gesture-daemon ctl land` lands it",
+    )
+
+
+async def _cmd_land(r: Remote, args: argparse.Namespace, deadline: float) -> Outcome:
+    r.ref_takeoff, r.pcmd = False, at.hover()  # from the first tick, navdata or not
+    log.info("ctl_land_sent")
+    done = await r.wait_for(is_landed, deadline)
+    if done is not None:
+        return Outcome(EXIT_OK, f"landed ({describe(done)})")
+    if r.latest is None:
+        return Outcome(
+            EXIT_NOT_CONFIRMED,
+            f"sent land for {args.timeout:g} s but no navdata arrived from {r.drone.host}: "
+            "could not confirm the drone landed",
+        )
+    return Outcome(
+        EXIT_NOT_CONFIRMED, f"land not confirmed within {args.timeout:g} s (last seen: {describe(r.latest)})"
+    )
+
+
+async def _cmd_hover(r: Remote, args: argparse.Namespace, deadline: float) -> Outcome:
+    nav = await r.first_navdata(deadline)
+    if nav is None:
+        return _unreachable(r.drone, args.timeout)
+    if not is_flying(nav) and not nav.flag(StateFlag.FLYING):
+        return Outcome(EXIT_NOT_CONFIRMED, f"the drone is not flying ({describe(nav)}): nothing to hover")
+    r.ref_takeoff, r.pcmd = True, at.hover()
+    done = await r.wait_for(
+        lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.HOVERING, deadline
+    )
+    if done is None:
+        return Outcome(EXIT_NOT_CONFIRMED, f"hover not confirmed (last seen: {describe(r.latest)})")
+    return Outcome(EXIT_OK, f"hovering ({describe(done)})")
+
+
+async def _cmd_emergency(r: Remote, args: argparse.Namespace, deadline: float) -> Outcome:
+    def pattern(tick: int) -> bool:
+        latest = r.latest
+        return latest is None or not latest.flag(StateFlag.EMERGENCY)
+
+    r.ref_takeoff, r.emergency_pattern = False, pattern
+    log.info("ctl_emergency_sent")
+    done = await r.wait_for(lambda n: n.flag(StateFlag.EMERGENCY), deadline)
+    if done is None:
+        if r.latest is None:
+            return _unreachable(r.drone, args.timeout)
+        return Outcome(EXIT_NOT_CONFIRMED, f"emergency not confirmed (last seen: {describe(r.latest)})")
+    r.emergency_pattern = None  # plain REF land from now on, so nothing toggles it back
+    await asyncio.sleep(0.2)
+    return Outcome(EXIT_OK, "emergency: motors cut")
+
+
+async def _cmd_reset(r: Remote, args: argparse.Namespace, deadline: float) -> Outcome:
+    nav = await r.first_navdata(deadline)
+    if nav is None:
+        return _unreachable(r.drone, args.timeout)
+    if not nav.flag(StateFlag.EMERGENCY):
+        return Outcome(EXIT_OK, f"not in emergency, nothing to reset ({describe(nav)})")
+
+    def pattern(tick: int) -> bool:
+        latest = r.latest
+        if latest is None or not latest.flag(StateFlag.EMERGENCY):
+            return False
+        return (tick // _RESET_TOGGLE_TICKS) % 2 == 0
+
+    r.ref_takeoff, r.emergency_pattern = False, pattern
+    log.info("ctl_emergency_reset_sent")
+    done = await r.wait_for(lambda n: not n.flag(StateFlag.EMERGENCY), deadline)
+    r.emergency_pattern = None
+    if done is None:
+        return Outcome(
+            EXIT_NOT_CONFIRMED,
+            f"emergency not cleared within {args.timeout:g} s (is its cause still present? {describe(r.latest)})",
+        )
+    await asyncio.sleep(0.2)
+    return Outcome(EXIT_OK, f"emergency cleared ({describe(done)})")
+
+
+async def _cmd_ftrim(r: Remote, args: argparse.Namespace, deadline: float) -> Outcome:
+    nav = await r.first_navdata(deadline)
+    if nav is None:
+        return _unreachable(r.drone, args.timeout)
+    if not is_landed(nav):
+        return Outcome(EXIT_NOT_CONFIRMED, f"FTRIM is for the ground only ({describe(nav)})")
+    for _ in range(_FTRIM_TICKS):
+        r.oneshots.append(at.ftrim())
+        await asyncio.sleep(r.loop.period_s)
+    log.info("ctl_ftrim_sent", times=_FTRIM_TICKS)
+    after = r.total_packets
+    done = await r.wait_for(lambda n: r.total_packets > after, deadline)
+    if done is None:
+        return Outcome(EXIT_NOT_CONFIRMED, "FTRIM sent, but navdata stopped: cannot tell whether it arrived")
+    if not is_landed(done):
+        return Outcome(EXIT_NOT_CONFIRMED, f"the drone is no longer on the ground ({describe(done)})")
+    return Outcome(EXIT_OK, "FTRIM sent on flat ground (the drone does not acknowledge it)")
+
+
+async def _cmd_magneto_calib(r: Remote, args: argparse.Namespace, deadline: float) -> Outcome:
+    nav = await r.first_navdata(deadline)
+    if nav is None:
+        return _unreachable(r.drone, args.timeout)
+    if not is_flying(nav):
+        return Outcome(
+            EXIT_NOT_CONFIRMED, f"magnetometer calibration needs the drone in flight ({describe(nav)})"
+        )
+    r.ref_takeoff, r.pcmd = True, at.hover()
+
+    def calibrating(n: Navdata) -> bool:
+        return (
+            n.demo is not None
+            and n.demo.ctrl_state == ControlState.HOVERING
+            and n.demo.ctrl_minor == _HOVERING_MAGNETO_CALIB
+        )
+
+    while True:
+        r.oneshots.append(at.calib(0))
+        log.info("ctl_calib_sent", device=0)
+        done = await r.wait_for(calibrating, min(deadline, time.monotonic() + _CALIB_RESEND_S))
+        if done is not None:
+            return Outcome(EXIT_OK, "magnetometer calibration running (the drone turns a full circle)")
+        if time.monotonic() >= deadline:
+            return Outcome(EXIT_NOT_CONFIRMED, f"calibration not confirmed (last seen: {describe(r.latest)})")
+
+
+async def _config_flow(
+    r: Remote, args: argparse.Namespace, deadline: float, key: str, value: str, scoped: bool
+) -> Outcome:
+    nav = await r.first_navdata(deadline)
+    if nav is None:
+        return _unreachable(r.drone, args.timeout)
+    session = r.nav.config
+    done_before = session.done.count(key)
+    failed_before = sum(1 for f in session.failed if f.key == key)
+    if not r.nav.submit_config(key, value, scoped):
+        return Outcome(EXIT_NOT_CONFIRMED, f"{key}: the CONFIG queue is full")
+
+    def finished(_: Navdata) -> bool:
+        return (
+            session.done.count(key) > done_before
+            or sum(1 for f in session.failed if f.key == key) > failed_before
+        )
+
+    result = await r.wait_for(finished, deadline)
+    if session.done.count(key) > done_before:
+        return Outcome(EXIT_OK, f"{key} = {value}: acknowledged by the drone")
+    if result is None:
+        return Outcome(EXIT_NOT_CONFIRMED, f"{key} = {value}: no acknowledgement within {args.timeout:g} s")
+    reason = next(f.reason for f in reversed(session.failed) if f.key == key)
+    return Outcome(EXIT_NOT_CONFIRMED, f"{key} = {value}: not acknowledged ({reason})")
+
+
+def _led_request(args: argparse.Namespace) -> tuple[int, AtCommand, str]:
+    anim = led_animation(args.anim)
+    try:
+        led_cmd = at.led(anim, args.freq, args.duration)
+    except CommandValueError as err:
+        raise UserInputError(f"bad LED parameters: {err}") from None
+    return anim, led_cmd, f"{anim},{at.float_to_int(args.freq)},{args.duration}"
+
+
+def _check_config_request(args: argparse.Namespace) -> None:
+    if ":" not in args.key:
+        raise UserInputError(
+            f"config key {args.key!r} must look like section:name (e.g. control:altitude_max)"
+        )
+    try:
+        at.config(args.key, args.value)
+    except CommandValueError as err:
+        raise UserInputError(f"cannot send {args.key}={args.value!r}: {err}") from None
+
+
+async def _cmd_led(r: Remote, args: argparse.Namespace, deadline: float) -> Outcome:
+    anim, led_cmd, value = _led_request(args)
+    nav = await r.first_navdata(deadline)
+    if nav is None:
+        return _unreachable(r.drone, args.timeout)
+    r.oneshots.append(led_cmd)
+    out = await _config_flow(r, args, deadline, "leds:leds_anim", value, False)
+    if out.code == EXIT_OK:
+        out.message = (
+            f"LED animation {LED_ANIMATIONS[anim]} ({anim}) at {args.freq:g} Hz for {args.duration} s"
+        )
+    return out
+
+
+async def _cmd_config(r: Remote, args: argparse.Namespace, deadline: float) -> Outcome:
+    return await _config_flow(r, args, deadline, args.key, args.value, args.scoped)
+
+
+_COMMANDS: dict[str, Callable[[Remote, argparse.Namespace, float], Any]] = {
+    "status": _cmd_status,
+    "takeoff": _cmd_takeoff,
+    "land": _cmd_land,
+    "hover": _cmd_hover,
+    "emergency": _cmd_emergency,
+    "reset": _cmd_reset,
+    "ftrim": _cmd_ftrim,
+    "magneto-calib": _cmd_magneto_calib,
+    "led": _cmd_led,
+    "config": _cmd_config,
+}
+
+
+# -- the command line ----------------------------------------------------------------------------
+
+
+def register(sub: Any) -> None:
+    p = sub.add_parser("ctl", help="manual remote: status, takeoff, land, hover, emergency, ...")
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--config", metavar="FILE", help="read the drone section of this config file")
+    common.add_argument("--host", help="drone address (default from the config: 192.168.1.1)")
+    common.add_argument("--at-port", type=int, metavar="P", help="AT command UDP port (5556)")
+    common.add_argument("--navdata-port", type=int, metavar="P", help="navdata UDP port (5554)")
+    common.add_argument("--timeout", type=float, metavar="S", help="seconds to wait for confirmation")
+    common.add_argument(
+        "--log-level",
+        default="error",
+        choices=["debug", "info", "warning", "error"],
+        help="structured logs on stderr from this level (error)",
+    )
+    cmds = p.add_subparsers(dest="ctl_command", metavar="COMMAND", parser_class=type(p))
+    cmds.required = True
+    s = cmds.add_parser("status", parents=[common], help="print navdata as JSON lines")
+    s.add_argument("--count", type=int, metavar="N", help="stop after N packets")
+    cmds.add_parser("takeoff", parents=[common], help="take off and wait until airborne")
+    cmds.add_parser("land", parents=[common], help="land (works without navdata; the panic button)")
+    cmds.add_parser("hover", parents=[common], help="stop moving and hold position")
+    cmds.add_parser("emergency", parents=[common], help="cut the motors NOW (the drone falls)")
+    cmds.add_parser("reset", parents=[common], help="clear an emergency state")
+    cmds.add_parser("ftrim", parents=[common], help="flat trim (on flat ground)")
+    cmds.add_parser("magneto-calib", parents=[common], help="calibrate the magnetometer (in flight)")
+    led = cmds.add_parser("led", parents=[common], help="play an LED animation")
+    led.add_argument("anim", help=f"animation id 0-{len(LED_ANIMATIONS) - 1} or name (e.g. blinkGreen)")
+    led.add_argument("--freq", type=float, default=2.0, help="frequency in Hz (2)")
+    led.add_argument("--duration", type=int, default=3, help="duration in seconds (3)")
+    cfg = cmds.add_parser("config", parents=[common], help="set a drone config key (waits for its ACK)")
+    cfg.add_argument("key", help="section:name, e.g. control:altitude_max")
+    cfg.add_argument("value", help="value as the drone expects it (TRUE/FALSE, decimal, text)")
+    cfg.add_argument("--scoped", action="store_true", help="send CONFIG_IDS first (session/profile/app keys)")
+    p.set_defaults(func=run)
+
+
+def _drone_config(args: argparse.Namespace) -> DroneConfig:
+    settings = load_settings(args.config) if args.config else Settings()
+    drone = settings.drone
+    changes: dict[str, Any] = {}
+    if args.host is not None:
+        if not args.host.strip():
+            raise UserInputError("--host must not be empty")
+        changes["host"] = args.host
+    for name, value in (("at_port", args.at_port), ("navdata_port", args.navdata_port)):
+        if value is not None:
+            if not 1 <= value <= 65535:
+                raise UserInputError(f"--{name.replace('_', '-')} {value} is not a port (1-65535)")
+            changes[name] = value
+    if drone.host == "sim" and "host" not in changes:
+        raise UserInputError("the config says host: sim; give --host and ports of a running simulator")
+    return drone.model_copy(update=changes)
+
+
+async def _run(args: argparse.Namespace, drone: DroneConfig) -> Outcome:
+    deadline = time.monotonic() + args.timeout
+    async with Remote(drone) as remote:
+        outcome: Outcome = await _COMMANDS[args.ctl_command](remote, args, deadline)
+        if remote.latest is not None:
+            await remote.settle()
+    return outcome
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.timeout is None:
+        args.timeout = DEFAULT_TIMEOUT_S.get(args.ctl_command, 5.0)
+    if not args.timeout > 0:
+        raise UserInputError(f"--timeout must be positive, got {args.timeout}")
+    if getattr(args, "count", None) is not None and args.count < 1:
+        raise UserInputError("--count must be at least 1")
+    if args.ctl_command == "led":
+        _led_request(args)
+    elif args.ctl_command == "config":
+        _check_config_request(args)
+    drone = _drone_config(args)
+    with logs_to_stderr(args.log_level):
+        outcome = asyncio.run(_run(args, drone))
+    if outcome.message:
+        stream = sys.stdout if outcome.code == EXIT_OK else sys.stderr
+        prefix = "" if outcome.code == EXIT_OK else f"gesture-daemon ctl {args.ctl_command}: "
+        print(prefix + outcome.message, file=stream)
+    return outcome.code
