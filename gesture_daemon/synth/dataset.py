@@ -456,6 +456,8 @@ def write_dataset(
     """Render ``jobs`` into ``out_dir`` and write every info.dat, bg.txt and manifest.csv.
 
     ``workers`` 0 means one per CPU core. Files come out identical whatever the worker count.
+    Workers are spawned processes, so a script calling this must do so under
+    ``if __name__ == "__main__":``. Raises :class:`UserInputError` when the folder cannot be written.
     """
     log = get_logger("synth")
     out = Path(out_dir)
