@@ -54,6 +54,7 @@ def main() -> int:
     ap.add_argument("--feature-fraction", type=float, default=0.1)
     ap.add_argument("--max-neg-windows", type=int, default=50_000_000)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--stop-after", type=int, default=None, help="end after this many stages (cost probes)")
     args = ap.parse_args()
 
     from gesture_daemon.logs import configure_logging
@@ -91,7 +92,9 @@ def main() -> int:
 
     t0 = time.monotonic()
     try:
-        result = train_cascade([info], bg, out, params, on_stage=row, progress_stream=sys.stderr)
+        result = train_cascade(
+            [info], bg, out, params, on_stage=row, progress_stream=sys.stderr, stop_after=args.stop_after
+        )
         total = time.monotonic() - t0
         peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         weak = sum(len(s.weak) for s in result.cascade.stages)
