@@ -133,7 +133,7 @@ class HandGeometry:
         for s in self.slabs:
             if not s.hand:
                 continue
-            half = s.normal * (s.thickness / 2.0)
+            half = s.normal * (s.thickness / 4.0)  # as drawn: a rounded rim shows half the thickness
             for pts in (s.points + half, s.points - half):
                 rel = pts - s.cut_origin
                 keep = (

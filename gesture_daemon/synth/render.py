@@ -354,7 +354,8 @@ class _Raster:
 
     def slab(self, s: Slab, pal: Palette) -> None:
         nrm = s.normal / max(1e-9, math.sqrt(float(s.normal[0] ** 2 + s.normal[1] ** 2 + s.normal[2] ** 2)))
-        half = nrm * (s.thickness / 2.0)
+        # the rim is rounded, so seen obliquely the slab shows about half its thickness beyond the outline
+        half = nrm * (s.thickness / 4.0)
         pts2 = np.vstack([(s.points + half)[:, :2], (s.points - half)[:, :2]])
         hull = cv2.convexHull(pts2.astype(np.float32)).reshape(-1, 2).astype(np.float64)
         g = self._grid(hull[:, 0].min() - 1, hull[:, 1].min() - 1, hull[:, 0].max() + 1, hull[:, 1].max() + 1)
@@ -494,7 +495,7 @@ def _bounds(geom: HandGeometry, hand_only: bool) -> tuple[float, float, float, f
         if hand_only and not s.hand:
             continue
         nl = math.sqrt(float(s.normal[0] ** 2 + s.normal[1] ** 2 + s.normal[2] ** 2)) or 1.0
-        half = s.normal * (s.thickness / 2.0 / nl)
+        half = s.normal * (s.thickness / 4.0 / nl)
         for pts in (s.points + half, s.points - half):
             rel = pts - s.cut_origin
             cn = s.cut_normal

@@ -244,8 +244,8 @@ def test_same_bytes_in_a_fresh_process() -> None:
 # deliberate change to the renderer, update it in the same commit; if it fails on another machine with
 # the same code, something in the pipeline is CPU- or build-dependent and that is a bug.
 GOLDEN = {
-    False: "5dd90d7913778c82fe1db3dbfbe25e8cf13fbd94a406b1c4964eb3d3ae79edc7",
-    True: "29fa9b19bbf7a5b54050463793e36200081b44355fd1312b8388f970428d185f",
+    False: "ac22bb126f7c4614bd9d1bb04a5897cac4d172c7aa69224bf6cfddfb003c3117",
+    True: "70798cbd9fded6765dee89ee0650469c918a24613550295be6fe93708283ed2f",
 }
 
 
