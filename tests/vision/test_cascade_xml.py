@@ -70,8 +70,12 @@ def test_cv2_gives_the_same_decisions_on_our_copy_as_on_the_original(tmp_path: P
     ra, _la, wa = a.detectMultiScale3(img, 1.05, 0, outputRejectLevels=True)
     rb, _lb, wb = b.detectMultiScale3(img, 1.05, 0, outputRejectLevels=True)
     assert len(ra) > 0
-    np.testing.assert_array_equal(ra, rb)
-    np.testing.assert_array_equal(wa, wb)
+
+    def rows(rects: np.ndarray, weights: np.ndarray) -> list[tuple[float, ...]]:
+        # OpenCV's worker threads report raw windows in any order
+        return sorted((*map(float, r), float(w)) for r, w in zip(rects, np.ravel(weights), strict=True))
+
+    assert rows(ra, wa) == rows(rb, wb)
 
 
 def test_old_style_cascades_load_through_opencvs_converter() -> None:
