@@ -26,7 +26,7 @@ bg.txt's own directory, which is the same thing for that layout.
 Making a dataset from your own photos
 -------------------------------------
 1. Put the photos of one gesture in ``mydata/palm/img/`` (JPEG or PNG, any size; the drone sees 640x360).
-2. ``cd mydata/palm && opencv_annotation --annotations=info.dat --images=img/``. For each image, drag
+2. ``cd mydata/palm && opencv_annotation --annotations=info.dat --images=img``. For each image, drag
    a box from the wrist crease to the top of the hand (the forearm below the wrist stays outside the
    box, as in the synthetic data), press ``c`` to accept it, ``d`` to undo, ``n`` for the next image,
    ``Esc`` to finish. opencv_annotation writes ``info.dat`` with the paths it was given, here
