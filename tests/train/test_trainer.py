@@ -205,3 +205,38 @@ def test_missing_inputs_are_user_errors(shape_data: ShapeData, tmp_path: Path) -
         train_cascade([shape_data.info], tmp_path / "nope.txt", tmp_path / "x.xml", PARAMS)
     with pytest.raises(UserInputError, match="--min-hit-rate"):
         train_cascade([shape_data.info], shape_data.bg, tmp_path / "x.xml", TrainParams(min_hit_rate=1.5))
+
+
+def test_depth_two_trees_load_in_opencv_and_agree_with_the_evaluator(
+    shape_data: ShapeData, tmp_path: Path
+) -> None:
+    out = tmp_path / "deep.xml"
+    params = TrainParams(**{**PARAMS.__dict__, "max_depth": 2, "max_weak": 3, "max_false_alarm": 0.05})
+    res = train_cascade([shape_data.info], shape_data.bg, out, params, stop_after=3)
+    c = load_cascade(out)
+    assert c.stage_params["maxDepth"] == "2" and len(c.stages) == 3
+    assert max(w.depth for s in c.stages for w in s.weak) == 2
+    assert res.cascade == c
+    clf = cv2.CascadeClassifier(str(out))
+    ev = CascadeEvaluator(c)
+    rng = np.random.default_rng(8)
+    wins = []
+    for img, (x, y, s, _) in shape_data.test_images:
+        wins.append(cv2.resize(img[y : y + s, x : x + s], (16, 16), interpolation=cv2.INTER_AREA))
+        for _ in range(15):  # shifted and rescaled crops around the object reach later stages
+            dx, dy, ds = (int(v) for v in rng.integers(-6, 7, 3))
+            x0, y0, s0 = max(0, x + dx), max(0, y + dy), max(8, s + ds)
+            crop = img[y0 : y0 + s0, x0 : x0 + s0]
+            if crop.shape == (s0, s0):
+                wins.append(cv2.resize(crop, (16, 16), interpolation=cv2.INTER_AREA))
+        for _ in range(15):
+            x0, y0 = int(rng.integers(0, 160 - 16)), int(rng.integers(0, 120 - 16))
+            wins.append(img[y0 : y0 + 16, x0 : x0 + 16])
+    batch = np.stack(wins)
+    got = ev.evaluate_full(batch)
+    assert 12 <= got.accepted.sum() < len(batch) - 12
+    for i, win in enumerate(batch):
+        rects, _levels, weights = clf.detectMultiScale3(win, 1.5, 0, outputRejectLevels=True)
+        assert (len(rects) > 0) == bool(got.accepted[i])
+        if len(rects):
+            assert float(weights[0]) == got.stage_sums[i, -1]
