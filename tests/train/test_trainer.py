@@ -240,3 +240,33 @@ def test_depth_two_trees_load_in_opencv_and_agree_with_the_evaluator(
         assert (len(rects) > 0) == bool(got.accepted[i])
         if len(rects):
             assert float(weights[0]) == got.stage_sums[i, -1]
+
+
+def test_mode_all_trains_tilted_features_that_opencv_evaluates_like_us(
+    shape_data: ShapeData, tmp_path: Path
+) -> None:
+    out = tmp_path / "all.xml"
+    params = TrainParams(**{**PARAMS.__dict__, "mode": "ALL", "max_false_alarm": 0.02, "max_weak": 6})
+    train_cascade([shape_data.info], shape_data.bg, out, params, stop_after=2)
+    c = load_cascade(out)
+    assert c.feature_params["mode"] == "ALL" and len(c.stages) == 2
+    assert c.has_tilted, "with this seed the boosting picks tilted features"
+    clf = cv2.CascadeClassifier(str(out))
+    ev = CascadeEvaluator(c)
+    rng = np.random.default_rng(9)
+    wins = []
+    for img, (x, y, s, _) in shape_data.test_images:
+        for _ in range(10):
+            dx, dy, ds = (int(v) for v in rng.integers(-5, 6, 3))
+            x0, y0, s0 = max(0, x + dx), max(0, y + dy), max(8, s + ds)
+            crop = img[y0 : y0 + s0, x0 : x0 + s0]
+            if crop.shape == (s0, s0):
+                wins.append(cv2.resize(crop, (16, 16), interpolation=cv2.INTER_AREA))
+    batch = np.stack(wins)
+    got = ev.evaluate_full(batch)
+    assert 0 < got.accepted.sum() < len(batch)
+    for i, win in enumerate(batch):
+        rects, _levels, weights = clf.detectMultiScale3(win, 1.5, 0, outputRejectLevels=True)
+        assert (len(rects) > 0) == bool(got.accepted[i])
+        if len(rects):
+            assert float(weights[0]) == got.stage_sums[i, -1]
