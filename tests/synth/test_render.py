@@ -8,6 +8,8 @@ import itertools
 import cv2
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from gesture_daemon.config import GESTURES
 from gesture_daemon.synth import camera
@@ -253,3 +255,29 @@ GOLDEN = {
 def test_golden_digest(compress: bool) -> None:
     scene = render_scene(SceneSpec("v_shape", "dim", "cluttered", 1.1, seed=2024, compress=compress))
     assert _digest(scene.image) == GOLDEN[compress]
+
+
+@settings(max_examples=15, deadline=None)
+@given(
+    gesture=st.sampled_from((*GESTURES, "other", "none")),
+    lighting=st.sampled_from(("well_lit", "dim")),
+    background=st.sampled_from(("clear", "cluttered")),
+    distance=st.floats(0.3, 2.5),
+    seed=st.integers(0, 2**63 - 1),
+)
+def test_any_valid_spec_renders_a_consistent_scene(
+    gesture: str, lighting: str, background: str, distance: float, seed: int
+) -> None:
+    spec = SceneSpec(gesture, lighting, background, distance, seed=seed, size=(320, 180), compress=False)
+    scene = render_scene(spec)
+    assert scene.image.shape == (180, 320, 3) and scene.mask.shape == (180, 320)
+    if gesture in GESTURES:
+        assert scene.box is not None
+        x, y, w, h = scene.box
+        assert x >= 0 and y >= 0 and x + w <= 320 and y + h <= 180
+        assert scene.mask[y : y + h, x : x + w].sum() == scene.mask.sum() > 0
+        assert scene.truth.hand_height_px == pytest.approx(
+            camera.hand_height_px(distance, 0.19 * scene.truth.hand_scale, 320, 180), rel=1e-9
+        )
+    else:
+        assert scene.box is None
