@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import functools
 import json
 import math
 import os
@@ -233,19 +234,17 @@ class Daemon:
         self._last_wire: tuple[bool, bool, tuple[float, ...] | None] | None = None
         self._last_decision: Decision | None = None
         self._decision_error: BaseException | None = None
-        self._sim_events_seen = 0
+        self._sim_last_event_t = -math.inf
+        self.sim_track: deque[dict[str, Any]] = deque(maxlen=4000)
+        self._sim_last_told: tuple[float, float, float] | None = None
         self._exit_code = 0
 
     # ------------------------------------------------------------------------------ set-up
 
     @staticmethod
     def _default_recognizer_factory(settings: Settings) -> Callable[[], Any]:
-        vision = settings.vision
-
-        def make() -> Recognizer:
-            return Recognizer(vision)
-
-        return make
+        # a partial of a class and a pydantic model pickles, so process workers can use it too
+        return functools.partial(Recognizer, settings.vision)
 
     def _pictures_dir(self) -> Path:
         folder = self.settings.pictures.dir
@@ -443,10 +442,34 @@ class Daemon:
             await asyncio.sleep(0.25)
 
     def _narrate_simulator(self, now: float) -> None:
-        if self.simulator is None or self._narrator is None:
+        if self.simulator is None:
             return
+        state = self.simulator.state()
+        point = {
+            "t_s": round(now - self.summary.started_s, 2),
+            "unix_s": round(time.time(), 3),
+            "phase": state["phase"],
+            "x_m": round(state["x_m"], 3),
+            "y_m": round(state["y_m"], 3),
+            "z_m": round(state["z_m"], 3),
+            "operator_distance_m": round(state["operator_distance_m"], 3),
+        }
+        self.sim_track.append(point)
+        if self._narrator is None:
+            return
+        where = (point["x_m"], point["operator_distance_m"], point["z_m"])
+        if self._sim_last_told is None or max(abs(a - b) for a, b in zip(where, self._sim_last_told)) > 0.25:
+            self._sim_last_told = where
+            self._narrator.say(
+                now,
+                "drone at",
+                f"x={where[0]:+.2f} m (right +), {where[1]:.2f} m from the operator, altitude {where[2]:.2f} m",
+            )
         events = self.simulator.events
-        for record in events[self._sim_events_seen :]:
+        fresh = [r for r in events if float(r.get("t_s", 0.0)) > self._sim_last_event_t]
+        if fresh:
+            self._sim_last_event_t = max(float(r.get("t_s", 0.0)) for r in fresh)
+        for record in fresh:
             if record.get("event") == "sim_phase_changed":
                 self._narrator.say(
                     now, "drone", f"{record.get('old')} -> {record.get('new')} ({record.get('reason')})"
@@ -455,7 +478,6 @@ class Daemon:
                 self._narrator.say(now, "fault", str(record.get("fault")))
             elif record.get("event") == "sim_fault_ended":
                 self._narrator.say(now, "fault over", str(record.get("fault")))
-        self._sim_events_seen = len(events)
 
     def status_text(self) -> str:
         """The one-line STATUS= text for systemd."""
@@ -688,8 +710,11 @@ class Daemon:
             self.log.error("last_ditch_land_failed", error=str(err))
 
     def summary_dict(self) -> dict[str, Any]:
-        """The run summary (counters, latencies, pictures)."""
-        return self.summary.as_dict(self)
+        """The run summary (counters, latencies, pictures; the simulated drone's track when simulating)."""
+        out = self.summary.as_dict(self)
+        if self.simulator is not None:
+            out["simulator"] = {"track": list(self.sim_track)}
+        return out
 
 
 def percentile(values: list[float], q: float) -> float:

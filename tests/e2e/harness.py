@@ -1,0 +1,113 @@
+"""End-to-end harness: the real daemon against the real simulator over loopback.
+
+A flight is a ``Simulator`` (free ports, a scenario) and a ``Daemon`` wired to it, both in this
+event loop, with the real recognizer and the shipped cascades unless a test says otherwise. While
+they run, the harness samples the simulator's state so tests can assert on the trajectory.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import io
+import json
+import time
+from collections.abc import Awaitable, Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from gesture_daemon.commands.run import _with_sim_ports
+from gesture_daemon.config import Settings, parse_settings
+from gesture_daemon.daemon import Daemon
+from gesture_daemon.logs import configure_logging
+from gesture_daemon.sim.scenario import parse_scenario
+from gesture_daemon.sim.simulator import Simulator, SimPorts
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def settings_for(tmp_path: Path, **sections: dict[str, Any]) -> Settings:
+    """Settings for a test flight: the shipped cascades, pictures under ``tmp_path``."""
+    data: dict[str, Any] = {
+        "vision": {"cascades_dir": str(ROOT / "cascades")},
+        "pictures": {"dir": str(tmp_path / "pictures"), "countdown_s": 1.0},
+    }
+    for name, values in sections.items():
+        data.setdefault(name, {}).update(values)
+    return parse_settings(data)
+
+
+@dataclass
+class Flight:
+    """What a test flight produced."""
+
+    exit_code: int
+    samples: list[dict[str, Any]]
+    sim_events: list[dict[str, Any]]
+    logs: list[dict[str, Any]]
+    summary: dict[str, Any]
+    daemon: Daemon
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def events(self, name: str) -> list[dict[str, Any]]:
+        """Daemon log records with this event name."""
+        return [e for e in self.logs if e.get("event") == name]
+
+    def sim_phases(self) -> list[str]:
+        """The simulated drone's phases in order, starting with the first one."""
+        phases = [self.samples[0]["phase"]] if self.samples else []
+        for e in self.sim_events:
+            if e.get("event") == "sim_phase_changed":
+                phases.append(str(e["new"]))
+        return phases
+
+    def accepted(self) -> list[str]:
+        """Commands the pilot accepted, in order."""
+        return [str(e["command"]) for e in self.events("command_accepted")]
+
+    def rules_triggered(self) -> list[str]:
+        """Failsafe rules that triggered, in order."""
+        return [str(e["rule"]) for e in self.events("failsafe_triggered")]
+
+
+async def fly(
+    tmp_path: Path,
+    scenario: dict[str, Any],
+    *,
+    settings: Settings | None = None,
+    recognizer_factory: Callable[[], Any] | None = None,
+    during: Callable[[Simulator, Daemon], Awaitable[None]] | None = None,
+    timeout_s: float = 120.0,
+) -> Flight:
+    """Fly ``scenario`` with the daemon; return when the daemon exits (or fail after ``timeout_s``)."""
+    settings = settings or settings_for(tmp_path)
+    stream = io.StringIO()
+    configure_logging("info", "json", stream=stream)
+    sim = Simulator(settings, parse_scenario(scenario), SimPorts.free())
+    await sim.start()
+    samples: list[dict[str, Any]] = []
+    try:
+        daemon = Daemon(
+            _with_sim_ports(settings, sim.ports), simulator=sim, recognizer_factory=recognizer_factory
+        )
+
+        async def sample() -> None:
+            while True:
+                samples.append({**sim.state(), "unix_s": time.time()})
+                await asyncio.sleep(0.1)
+
+        sampler = asyncio.create_task(sample())
+        helper = asyncio.create_task(during(sim, daemon)) if during is not None else None
+        try:
+            code = await asyncio.wait_for(daemon.run(), timeout_s)
+        finally:
+            sampler.cancel()
+            if helper is not None:
+                helper.cancel()
+            await asyncio.gather(sampler, *([helper] if helper else []), return_exceptions=True)
+        samples.append({**sim.state(), "unix_s": time.time()})
+        sim_events = list(sim.events)
+    finally:
+        await sim.stop()
+    logs = [json.loads(line) for line in stream.getvalue().splitlines() if line.startswith("{")]
+    return Flight(code, samples, sim_events, logs, daemon.summary_dict(), daemon)

@@ -1,0 +1,109 @@
+"""`make run`'s flight, end to end: the CLI, the simulator, the real recognizer, the shipped cascades.
+
+Runs exactly what `make run` runs (with pictures and logs sent to a temporary folder) and checks the
+flight in the simulator's own track: take off, left, right, forward, back, hover, picture, a navdata
+blackout that the watchdog answers, and the landing.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _segment(track: list[dict[str, Any]], t0: float, t1: float) -> list[dict[str, Any]]:
+    return [p for p in track if t0 <= p["unix_s"] <= t1]
+
+
+def test_make_run_demo_flight(tmp_path: Path) -> None:
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    config["pictures"]["dir"] = str(tmp_path / "pictures")
+    config["vision"]["cascades_dir"] = str(ROOT / "cascades")
+    cfg = tmp_path / "config.yaml"
+    cfg.write_text(yaml.safe_dump(config))
+    summary_file = tmp_path / "summary.json"
+    log_file = tmp_path / "log.jsonl"
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "gesture_daemon.cli",
+            "run",
+            "--simulate",
+            "--scenario",
+            str(ROOT / "scenarios" / "demo.yaml"),
+            "--config",
+            str(cfg),
+            "--narrate",
+            "--log-file",
+            str(log_file),
+            "--summary-json",
+            str(summary_file),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=240,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert "== summary ==" in proc.stdout
+    assert "Traceback" not in proc.stderr
+    summary = json.loads(summary_file.read_text())
+    logs = [json.loads(line) for line in log_file.read_text().splitlines()]
+    accepted = [e for e in logs if e["event"] == "command_accepted"]
+    commands = [e["command"] for e in accepted]
+
+    # The operator's commands, in the scenario's order.
+    order = ["takeoff", "left", "right", "standoff", "picture", "land"]
+    positions = [commands.index(c) for c in order]
+    assert positions == sorted(positions), commands
+    assert summary["commands"]["standoff"] >= 2, commands
+
+    # What the simulated drone did.
+    track = summary["simulator"]["track"]
+    phases = [p["phase"] for p in track]
+    assert phases[0] == "landed" and phases[-1] == "landed"
+    assert "takeoff" in phases and "landing" in phases
+    assert max(p["z_m"] for p in track) > 0.8
+
+    def when(command: str, nth: int = 0) -> float:
+        return _iso([e for e in accepted if e["command"] == command][nth]["timestamp"])
+
+    left = _segment(track, when("left"), when("left") + 2.0)
+    assert left[-1]["x_m"] < left[0]["x_m"] - 0.2, left
+    right = _segment(track, when("right"), when("right") + 2.0)
+    assert right[-1]["x_m"] > right[0]["x_m"] + 0.2, right
+    forward = _segment(track, when("standoff", 0), when("standoff", 0) + 3.0)
+    assert min(p["operator_distance_m"] for p in forward) < forward[0]["operator_distance_m"] - 0.3, forward
+    back = _segment(track, when("standoff", 1), when("standoff", 1) + 2.5)
+    assert back[-1]["operator_distance_m"] > back[0]["operator_distance_m"] + 0.2, back
+
+    # The watchdog answered the navdata blackout with a hover and cleared it.
+    triggered = [e for e in logs if e["event"] == "failsafe_triggered"]
+    assert any(e["rule"].startswith("navdata") and e["action"] == "hover" for e in triggered), triggered
+    assert any(e["event"] == "failsafe_cleared" and e["rule"].startswith("navdata") for e in logs)
+    assert not any(e["action"] == "land" for e in triggered)
+
+    # The picture and its sidecar.
+    assert len(summary["pictures"]) == 1
+    picture = Path(summary["pictures"][0])
+    assert picture.exists() and picture.stat().st_size > 1000
+    meta = json.loads(picture.with_suffix(".json").read_text())
+    assert meta["gesture"] == "palm"
+    assert isinstance(meta["frame_number"], int)
+
+    assert summary["frames"]["classified"] > 100
+    assert summary["latency_ms"]["p95"] is not None
+
+
+def _iso(text: str) -> float:
+    from datetime import datetime
+
+    return datetime.fromisoformat(text.replace("Z", "+00:00")).timestamp()
