@@ -196,9 +196,9 @@ class Remote:
         await self.nav.start()
         try:
             await self.loop.start()
-        except OSError as err:
+        except BaseException:
             self.nav.close()
-            raise UserInputError(f"cannot open the AT socket to {self.drone.host}: {err.strerror}") from None
+            raise
         self._tasks = [asyncio.create_task(self.nav.run()), asyncio.create_task(self.loop.run())]
         return self
 

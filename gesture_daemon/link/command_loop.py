@@ -30,6 +30,7 @@ from collections.abc import Awaitable, Callable
 from dataclasses import dataclass
 
 from gesture_daemon.ardrone.at import AtCommand, AtEncoder
+from gesture_daemon.errors import UserInputError
 from gesture_daemon.logs import get_logger
 
 Produce = Callable[[float], list[AtCommand]]
@@ -100,6 +101,7 @@ class CommandLoop:
         self._periods: deque[float] = deque(maxlen=max(2, jitter_window))
         self._local = (local_host, local_port) if local_host is not None else None
         self._transport: asyncio.DatagramTransport | None = None
+        self._target: tuple[str, int] = (host, port)
         self._stop = asyncio.Event()
         self._last_tick: float | None = None
         self.ticks = 0
@@ -117,16 +119,31 @@ class CommandLoop:
         return (str(addr[0]), int(addr[1])) if addr else None
 
     async def start(self) -> None:
-        """Open the UDP socket (idempotent)."""
+        """Resolve the drone's address and open the UDP socket (idempotent).
+
+        The socket is not connected, so a network that is not up yet (no route to the drone) only
+        makes sends fail (counted in ``send_errors``) instead of failing the start. An unresolvable
+        host or an unusable local address is a ``UserInputError``.
+        """
         if self._transport is not None:
             return
         loop = asyncio.get_running_loop()
-        transport, _ = await loop.create_datagram_endpoint(
-            lambda: _AtProtocol(self),
-            remote_addr=(self.host, self.port),
-            local_addr=self._local,
-            family=socket.AF_INET,
-        )
+        try:
+            infos = await loop.getaddrinfo(
+                self.host, self.port, family=socket.AF_INET, type=socket.SOCK_DGRAM
+            )
+        except OSError as err:
+            raise UserInputError(f"cannot resolve drone host {self.host!r}: {err}") from None
+        self._target = (str(infos[0][4][0]), self.port)
+        local = self._local if self._local is not None else ("0.0.0.0", 0)
+        try:
+            transport, _ = await loop.create_datagram_endpoint(
+                lambda: _AtProtocol(self), local_addr=local, family=socket.AF_INET
+            )
+        except OSError as err:
+            raise UserInputError(
+                f"cannot bind the AT socket to {local[0]}:{local[1]}: {err.strerror}"
+            ) from None
         self._transport = transport
         log.info("command_loop_started", host=self.host, port=self.port, rate_hz=self.rate_hz)
 
@@ -154,7 +171,7 @@ class CommandLoop:
         datagrams = self.encoder.encode(commands, now)
         for datagram in datagrams:
             try:
-                self._transport.sendto(datagram)
+                self._transport.sendto(datagram, self._target)
             except OSError:
                 self.send_errors += 1
                 continue

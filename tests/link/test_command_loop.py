@@ -5,7 +5,10 @@ from __future__ import annotations
 import asyncio
 import math
 
+import pytest
+
 from gesture_daemon.ardrone.at import REF_BASE, REF_TAKEOFF_BIT, AtCommand, config, hover, parse_datagram, ref
+from gesture_daemon.errors import UserInputError
 from gesture_daemon.link.command_loop import CommandLoop
 
 from .fakedrone import UdpCollector
@@ -130,10 +133,14 @@ async def test_schedule_is_deadline_based_without_drift() -> None:
 
 
 async def test_send_errors_are_counted_not_raised() -> None:
-    # nobody listens on this port: ICMP port unreachable comes back as error_received
-    async with UdpCollector() as server:
-        port = server.port
-    loop = CommandLoop("127.0.0.1", port, 100.0, lambda now: [hover()])
+    # a broadcast address without SO_BROADCAST: every sendto fails with EACCES
+    loop = CommandLoop("255.255.255.255", 5556, 100.0, lambda now: [hover()])
     await _run_ticks(loop, [], 10)
     assert loop.ticks == 10
-    assert loop.send_errors >= 1
+    assert loop.send_errors >= 10
+
+
+async def test_unresolvable_host_is_a_user_error() -> None:
+    loop = CommandLoop("no-such-drone.invalid", 5556, 30.0, lambda now: [])
+    with pytest.raises(UserInputError, match="cannot resolve"):
+        await loop.start()
