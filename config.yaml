@@ -100,6 +100,8 @@ vision:
   near_box_px: 64
   # Pyramid step for boxes of at least `near_box_px`. Default: 1.15.
   near_scale_factor: 1.15
+  # Stretch each grey frame's contrast first, so dim hands pass OpenCV's variance gate. Default: true.
+  contrast_stretch: true
   # Frames a whole-frame sweep is spread over when nothing is tracked. Default: 3.
   search_slices: 3
   # cv2.setNumThreads for the process (0 = leave OpenCV's default). Default: 0.

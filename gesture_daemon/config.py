@@ -178,6 +178,9 @@ class VisionConfig(_Model):
     near_scale_factor: float = Field(
         1.15, gt=1.0, le=2.0, description="Pyramid step for boxes of at least `near_box_px`."
     )
+    contrast_stretch: bool = Field(
+        True, description="Stretch each grey frame's contrast first, so dim hands pass OpenCV's variance gate."
+    )
     search_slices: int = Field(
         3, ge=1, le=16, description="Frames a whole-frame sweep is spread over when nothing is tracked."
     )

@@ -15,6 +15,8 @@ Data (see cascades/README.md for the figures):
   clockwise then mirrored for left hands: both variants are used, since the photographs do not say
   which hand it is). little_finger has no photographs: synthetic only.
 - The sessions in ``HOLDOUT_SESSIONS`` are never used for training: they are the real validation.
+- Every photograph and render is first contrast-stretched exactly as the recognizer stretches
+  frames (``vision.recognizer.stretch_contrast``), so the cascades learn what they will see.
 - Positive crops are squares of side ``max(w, h)`` around the box centre (the cascades have square
   20x20 windows), augmented with small turns, scale and shift jitter, exposure/gamma changes, blur
   and downsampling (far hands), and mirroring where the gesture is symmetric in meaning.
@@ -42,6 +44,7 @@ import cv2
 import numpy as np
 
 from gesture_daemon.config import GESTURES
+from gesture_daemon.vision.recognizer import stretch_contrast
 
 Box = tuple[int, int, int, int]
 
@@ -140,9 +143,10 @@ def augment(
 
 
 def photometric(crop: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    """Exposure, gamma, low resolution and sensor noise, as in dim rooms and far hands."""
+    """Exposure, gamma, low resolution and sensor noise, as in dim rooms and far hands (frames are
+    contrast-stretched first, as the recognizer does, so the exposure jitter is mild)."""
     f = crop.astype(np.float32) / 255.0
-    gain = float(np.exp(rng.normal(-0.25, 0.35)))
+    gain = float(np.exp(rng.normal(0.0, 0.2)))
     gamma = float(np.exp(rng.normal(0.0, 0.25)))
     f = np.clip(f * gain, 0.0, 1.0) ** gamma
     out = np.clip(f * 255.0, 0, 255).astype(np.uint8)
@@ -210,7 +214,7 @@ def real_material(
         colour = cv2.imread(str(hands / file), cv2.IMREAD_COLOR)
         if colour is None:
             continue
-        grey = cv2.cvtColor(colour, cv2.COLOR_BGR2GRAY)
+        grey = stretch_contrast(cv2.cvtColor(colour, cv2.COLOR_BGR2GRAY))
         stem = Path(file).stem
         for i, part in enumerate(away_from_hands(grey, [b.box for b in boxes])):
             backgrounds.append(_save(part, work / "real_bg" / f"{stem}_{i}.png"))
@@ -272,7 +276,7 @@ def _render_crops(job: tuple[str, int, int, int, str]) -> list[tuple[str, np.nda
 
     gesture, k, i, copies, _ = job
     scene = render_scene(_synth_spec(gesture, k, i))
-    grey = cv2.cvtColor(scene.image, cv2.COLOR_BGR2GRAY)
+    grey = stretch_contrast(cv2.cvtColor(scene.image, cv2.COLOR_BGR2GRAY))
     if scene.box is None:
         return [(f"frame_{gesture}_{i}", grey)]
     rng = np.random.default_rng([SYNTH_SEED_BASE, k, i])
@@ -326,6 +330,23 @@ def _write_lists(gs: GestureSet, folder: Path) -> tuple[Path, Path]:
     return info, bg
 
 
+def _read_lists(gesture: str, work: Path, counts: dict[str, int]) -> GestureSet:
+    folder = work / "lists" / gesture
+    pos = [
+        Path(line.split(" ", 1)[0]) for line in (folder / "info.dat").read_text(encoding="utf-8").splitlines()
+    ]
+    neg = [Path(line) for line in (folder / "bg.txt").read_text(encoding="utf-8").splitlines() if line]
+    return GestureSet(
+        gesture,
+        pos,
+        neg,
+        counts["positives_real"],
+        counts["positives_synthetic"],
+        counts["negative_images_real"],
+        counts["negative_images_synthetic"],
+    )
+
+
 HARD_NEGATIVE_LABELS: dict[str, tuple[str, ...]] = {
     "fist": ("palm", "two_fingers", "one_finger", "three_fingers", "four_fingers"),
     "palm": ("fist", "two_fingers", "one_finger", "three_fingers", "four_fingers"),
@@ -351,11 +372,11 @@ class CascadeParams:
 
 
 PARAMS: dict[str, CascadeParams] = {
-    "fist": CascadeParams(stages=14),
-    "palm": CascadeParams(stages=14),
-    "go": CascadeParams(stages=14),
-    "v_shape": CascadeParams(stages=14),
-    "little_finger": CascadeParams(stages=14),
+    "fist": CascadeParams(stages=16),
+    "palm": CascadeParams(stages=16),
+    "go": CascadeParams(stages=16),
+    "v_shape": CascadeParams(stages=16),
+    "little_finger": CascadeParams(stages=16),
 }
 
 
@@ -557,27 +578,35 @@ def run(args: argparse.Namespace) -> int:
             f"make_cascades: no real photographs at {hands}: training on synthetic data only", file=sys.stderr
         )
     gestures = [g for g in GESTURES if not args.only or g in args.only.split(",")]
-    if work.exists():
-        shutil.rmtree(work)
-    work.mkdir(parents=True)
-    rng = np.random.default_rng(args.seed)
     t0 = time.monotonic()
     summary: dict[str, Any] = {
         "seed": args.seed,
         "real": use_real,
         "holdout_sessions": list(HOLDOUT_SESSIONS),
     }
-    real_pos: dict[str, list[Path]] = {}
-    real_hands: dict[str, list[Path]] = {}
-    real_bg: list[Path] = []
-    if use_real and hands is not None:
-        real_pos, real_hands, real_bg = real_material(hands, work, rng, copies=4)
-    synth_counts = {g: (900 if not use_real or g == "little_finger" else 350) for g in GESTURES}
-    if use_real and hands is not None:
-        synth_counts["v_shape"] = 500
-    synth_pos, synth_ctx, synth_bg = synth_material(work, synth_counts, args.synth_negatives, 3, args.workers)
-    sets = build_sets(work, real_pos, real_hands, real_bg, synth_pos, synth_ctx, synth_bg)
-    summary["prepare_s"] = round(time.monotonic() - t0, 1)
+    if args.resume and (work / "summary.json").is_file():
+        # The material is a pure function of the seed and the inputs: reuse it, and let the
+        # trainer continue from the stages it saved (it trains exactly what a fresh run would).
+        summary = json.loads((work / "summary.json").read_text(encoding="utf-8"))
+        sets = {g: _read_lists(g, work, summary["sets"][g]) for g in GESTURES}
+    else:
+        if work.exists():
+            shutil.rmtree(work)
+        work.mkdir(parents=True)
+        rng = np.random.default_rng(args.seed)
+        real_pos: dict[str, list[Path]] = {}
+        real_hands: dict[str, list[Path]] = {}
+        real_bg: list[Path] = []
+        if use_real and hands is not None:
+            real_pos, real_hands, real_bg = real_material(hands, work, rng, copies=4)
+        synth_counts = {g: (900 if not use_real or g == "little_finger" else 350) for g in GESTURES}
+        if use_real and hands is not None:
+            synth_counts["v_shape"] = 500
+        synth_pos, synth_ctx, synth_bg = synth_material(
+            work, synth_counts, args.synth_negatives, 3, args.workers
+        )
+        sets = build_sets(work, real_pos, real_hands, real_bg, synth_pos, synth_ctx, synth_bg)
+        summary["prepare_s"] = round(time.monotonic() - t0, 1)
     summary["sets"] = {
         g: {
             "positives_real": s.real_positives,

@@ -397,13 +397,13 @@ class Recognizer:
 
     def candidates(self, frame: np.ndarray) -> list[Candidate]:
         """Every grouped detection of every cascade over the whole frame (no tracking, no thresholds)."""
-        grey = to_grey(frame)
+        grey = prepare_frame(frame, self.config.contrast_stretch)
         h, w = grey.shape[:2]
         return self._scan_levels(grey, self.full_factors(w, h))
 
     def recognize_full(self, frame: np.ndarray) -> Detection | None:
         """The whole frame in one go (all levels), without tracking: the evaluator's view."""
-        grey = to_grey(frame)
+        grey = prepare_frame(frame, self.config.contrast_stretch)
         h, w = grey.shape[:2]
         winner = resolve(self._scan_levels(grey, self.full_factors(w, h)), self.config.score_thresholds)
         return None if winner is None else self._detection(winner, w, h)
@@ -416,7 +416,7 @@ class Recognizer:
         are dealt into ``search_slices`` parts of equal cost and consecutive frames take turns,
         so one frame's cost stays bounded and a full sweep takes ``search_slices`` frames.
         """
-        grey = to_grey(frame)
+        grey = prepare_frame(frame, self.config.contrast_stretch)
         h, w = grey.shape[:2]
         thresholds = self.config.score_thresholds
         winner: Candidate | None = None
@@ -437,7 +437,7 @@ class Recognizer:
     def recognize_naive(self, frame: np.ndarray) -> Detection | None:
         """The baseline: each cascade's own ``detectMultiScale3`` over the whole frame at
         ``scale_factor`` (OpenCV builds five pyramids), no bands, no tracking, no slices."""
-        grey = to_grey(frame)
+        grey = prepare_frame(frame, self.config.contrast_stretch)
         h, w = grey.shape[:2]
         lo, hi = self._size_range(w, h)
         rects: dict[str, list[np.ndarray]] = {c.gesture: [] for c in self._cascades}
@@ -477,6 +477,37 @@ class Recognizer:
         ratio = self.config.hand_per_box.get(c.gesture, 1.0)
         distance = estimate_distance_m(c.box[3], self.config.camera, width, height, ratio)
         return Detection(c.gesture, c.box, round(c.score, 4), distance, c.neighbors)
+
+
+STRETCH_PERCENTILES = (0.5, 99.5)
+MAX_STRETCH_GAIN = 4.0
+
+
+def stretch_contrast(grey: np.ndarray, max_gain: float = MAX_STRETCH_GAIN) -> np.ndarray:
+    """Linear stretch of a grey frame so its 0.5..99.5 percentiles span 0..255 (gain at most
+    ``max_gain``, never below 1).
+
+    Cascade features are normalised by each window's standard deviation, so a linear change of
+    contrast leaves them unchanged; what it changes is OpenCV's variance gate, which rejects every
+    window with sigma <= 10 grey levels before stage 0. In a dim room most hands are that flat;
+    stretched, they can be found. make_cascades trains on stretched frames for the same reason.
+    """
+    hist = np.bincount(grey.ravel(), minlength=256).cumsum()
+    total = hist[-1]
+    lo = int(np.searchsorted(hist, total * STRETCH_PERCENTILES[0] / 100.0))
+    hi = int(np.searchsorted(hist, total * STRETCH_PERCENTILES[1] / 100.0))
+    gain = min(max_gain, 255.0 / max(1, hi - lo))
+    if gain <= 1.0:
+        return grey
+    centre = 0.5 * (lo + hi)
+    lut = np.clip((np.arange(256, dtype=np.float64) - centre) * gain + 127.5, 0, 255).astype(np.uint8)
+    return cv2.LUT(grey, lut)
+
+
+def prepare_frame(frame: np.ndarray, stretch: bool = True) -> np.ndarray:
+    """What every cascade sees: the grey frame, contrast-stretched when ``stretch``."""
+    grey = to_grey(frame)
+    return stretch_contrast(grey) if stretch else grey
 
 
 def to_grey(frame: np.ndarray) -> np.ndarray:
