@@ -70,6 +70,21 @@ def render_markdown() -> str:
     return "\n".join(rows) + "\n"
 
 
+README_START = "<!-- config-table:start (generated: python -m gesture_daemon.configdoc readme README.md) -->"
+README_END = "<!-- config-table:end -->"
+
+
+def refresh_readme(text: str) -> str:
+    """``text`` with the config table between the README markers replaced by the current one."""
+    head, sep, rest = text.partition(README_START)
+    if not sep:
+        raise ValueError("README has no config-table start marker")
+    _, sep2, tail = rest.partition(README_END)
+    if not sep2:
+        raise ValueError("README has no config-table end marker")
+    return f"{head}{README_START}\n{render_markdown()}{README_END}{tail}"
+
+
 def main(argv: list[str]) -> int:
     """CLI for the generators (used to refresh config.yaml and the README)."""
     what = argv[0] if argv else "yaml"
@@ -79,8 +94,14 @@ def main(argv: list[str]) -> int:
         sys.stdout.write(render_markdown())
     elif what == "write-yaml" and len(argv) == 2:
         Path(argv[1]).write_text(render_yaml(), encoding="utf-8")
+    elif what == "readme" and len(argv) == 2:
+        path = Path(argv[1])
+        path.write_text(refresh_readme(path.read_text(encoding="utf-8")), encoding="utf-8")
     else:
-        print("usage: python -m gesture_daemon.configdoc yaml|markdown|write-yaml FILE", file=sys.stderr)
+        print(
+            "usage: python -m gesture_daemon.configdoc yaml|markdown|write-yaml FILE|readme FILE",
+            file=sys.stderr,
+        )
         return 2
     return 0
 
