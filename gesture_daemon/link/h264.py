@@ -12,9 +12,11 @@ Theory of operation::
 
     state     frame                          action
     WAITING   not a sync point               skipped += 1, nothing decoded
-    WAITING   sync point                     (fresh decoder if an error happened) -> SYNCED, decode
+    WAITING   sync point                     -> SYNCED, decode
     SYNCED    any                            decode; each picture -> DecodedFrame
-    SYNCED    libav error / corrupt picture  errors += 1 -> WAITING (resync at the next sync point)
+    SYNCED    libav error / corrupt picture  errors += 1, fresh decoder -> WAITING
+    any       HEADERS frame (SPS/PPS only)   kept; the next IDR/I slice 0 without in-band SPS is
+                                             then a sync point and is decoded with them in front
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ from gesture_daemon.logs import get_logger
 
 _SPS_NAL_TYPE = 7
 _IDR_NAL_TYPE = 5
+_MAX_HEADERS_SIZE = 4096
 
 log = get_logger("link.h264")
 
@@ -94,7 +97,7 @@ class H264Decoder:
         self._lock = threading.Lock()
         self._codec = self._new_codec()
         self._synced = False
-        self._dirty = False
+        self._headers: bytes | None = None
         self.decoded = 0
         self.errors = 0
         self.skipped = 0
@@ -125,9 +128,17 @@ class H264Decoder:
         with self._lock:
             start = 0
             for i in range(len(frames) - 1, -1, -1):
-                if is_sync_point(frames[i][0]):
+                f = frames[i][0]
+                if is_sync_point(f):
                     start = i
                     break
+                if f.header.keyframe:
+                    if i > 0 and frames[i - 1][0].header.frame_type == FrameType.HEADERS:
+                        start = i - 1  # keep the SPS/PPS frame that goes with it
+                        break
+                    if self._headers is not None:
+                        start = i
+                        break
             if start:
                 self.skipped += start
                 log.debug("h264_backlog_skipped", frames=start, kept=len(frames) - start)
@@ -140,29 +151,34 @@ class H264Decoder:
 
     def _decode_locked(self, frame: PaveFrame, arrival_s: float) -> list[DecodedFrame]:
         h = frame.header
-        sync = is_sync_point(frame)
+        if h.frame_type == FrameType.HEADERS:
+            # SPS/PPS sent on their own (libavcodec rejects such a packet): keep them for the next
+            # IDR / I slice 0, which then becomes a sync point and is fed with them in front
+            if _SPS_NAL_TYPE in _nal_types(frame.payload):
+                self._headers = bytes(frame.payload[:_MAX_HEADERS_SIZE])
+            return []
+        sync = is_sync_point(frame) or (self._headers is not None and h.keyframe)
         if not self._synced:
-            if h.frame_type == FrameType.HEADERS:
-                return self._feed(frame, arrival_s, keyframe=False)
             if not sync:
                 self.skipped += 1
                 return []
-            if self._dirty:
-                self._codec = self._new_codec()
-                self._dirty = False
-                self.resets += 1
             self._synced = True
             log.debug("h264_synced", frame_number=h.frame_number)
-        return self._feed(frame, arrival_s, keyframe=sync)
+        payload = frame.payload
+        if h.keyframe and self._headers is not None and not is_sync_point(frame):
+            payload = self._headers + payload
+        return self._feed(frame, payload, arrival_s, keyframe=sync)
 
-    def _feed(self, frame: PaveFrame, arrival_s: float, *, keyframe: bool) -> list[DecodedFrame]:
+    def _feed(
+        self, frame: PaveFrame, payload: bytes, arrival_s: float, *, keyframe: bool
+    ) -> list[DecodedFrame]:
         h = frame.header
-        if not frame.payload:
+        if not payload:
             # an empty packet would put libavcodec into draining (end of stream) mode
             self.skipped += 1
             return []
         try:
-            pictures = self._codec.decode(av.Packet(bytes(frame.payload)))
+            pictures = self._codec.decode(av.Packet(bytes(payload)))
         except (av.FFmpegError, ValueError) as err:
             self._fail(h.frame_number, type(err).__name__)
             return []
@@ -188,7 +204,9 @@ class H264Decoder:
         return out
 
     def _fail(self, frame_number: int, reason: str) -> None:
+        # a fresh context: nothing of the damaged reference chain survives into the next sync point
         self.errors += 1
         self._synced = False
-        self._dirty = True
+        self._codec = self._new_codec()
+        self.resets += 1
         log.info("h264_decode_error", frame_number=frame_number, reason=reason, errors=self.errors)

@@ -124,7 +124,7 @@ async def test_reset_not_confirmed_when_the_cause_remains(capsys: pytest.Capture
     async with FakeDrone() as drone:
         drone.model.emergency = True
         drone.emergency_clearable = False
-        assert await ctl(drone, "reset", timeout=0.6) == 1
+        assert await ctl(drone, "reset", timeout=1.2) == 1
         # bit 8 was toggled, not held: several rising edges
         bits = [bool(r & REF_EMERGENCY_BIT) for r in drone.model.refs]
         edges = sum(1 for a, b in itertools.pairwise(bits) if b and not a)

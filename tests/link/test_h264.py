@@ -185,3 +185,37 @@ def test_arbitrary_payloads_never_raise(payload: bytes, kind: FrameType) -> None
         assert d.image.shape == (360, 640, 3)
     # the decoder still works at the next IDR
     assert [d.frame_number for d in dec.decode(frames[15], 0.0)] == [15]
+
+
+def _split_headers(clip: list[EncodedFrame]) -> list[PaveFrame]:
+    """The stream as firmware that sends SPS/PPS in their own HEADERS frame before each IDR."""
+    blobs: list[bytes] = []
+    for n, c in enumerate(clip):
+        if c.keyframe:
+            cut = c.sps_size + c.pps_size
+            blobs.append(
+                encode_pave(c.data[:cut], frame_number=n, timestamp_ms=0, frame_type=FrameType.HEADERS)
+            )
+            blobs.append(encode_pave(c.data[cut:], frame_number=n, timestamp_ms=0, frame_type=FrameType.IDR))
+        else:
+            blobs.append(encode_pave(c.data, frame_number=n, timestamp_ms=0, frame_type=FrameType.P))
+    return PaveParser().feed(b"".join(blobs))
+
+
+def test_separate_headers_frames_start_decoding(clip: list[EncodedFrame]) -> None:
+    frames = _split_headers(clip)
+    assert not is_sync_point(frames[1])  # the bare IDR slice alone is no sync point
+    dec = H264Decoder()
+    out = [d for f in frames[5:] for d in dec.decode(f, 0.0)]  # join mid-GOP
+    assert [d.frame_number for d in out] == list(range(15, 45))
+    assert out[0].keyframe and all(_close_to_source(d) for d in out)
+
+
+def test_backlog_keeps_the_headers_frame_of_the_newest_idr(clip: list[EncodedFrame]) -> None:
+    frames = _split_headers(clip)
+    dec = H264Decoder()
+    backlog = [(f, 0.0) for f in frames[3:40]]  # 37 PaVE frames: P3.., H15, I15, .., H30, I30, .., P36
+    out = dec.decode_backlog(backlog)
+    assert [d.frame_number for d in out] == list(range(30, 37))
+    assert dec.skipped == 29  # everything before H30
+    assert all(_close_to_source(d) for d in out)
