@@ -239,3 +239,18 @@ def test_arbitrary_datagrams_never_raise(data: bytes) -> None:
     link.datagram_received(packet, ("127.0.0.1", 5554))
     assert link.received == 2
     assert link.accepted + link.invalid + link.bad_checksum + link.out_of_order == 2
+
+
+async def test_bootstrap_retried_when_the_drone_never_acknowledges() -> None:
+    async with FakeDrone() as drone:
+        drone.ack_configs = False  # CONFIGs vanish: no ACK, bootstrap bit stays
+        session = ConfigSession(ack_timeout_s=0.05, max_attempts=2)
+        async with harness(drone, config_session=session, rebootstrap_hold_s=0.2) as h:
+            await h.until(lambda: len(h.bootstrap_reasons) >= 3)
+            assert not h.link.bootstrapped
+            drone.ack_configs = True
+            await h.until(lambda: h.link.bootstrapped)
+    assert h.bootstrap_reasons[:3] == ["first", "retry", "retry"]
+    assert any(f.reason == "no_ack" for f in session.failed)
+    demo_configs = [c for c in drone.model.configs if c[0] == "general:navdata_demo"]
+    assert len(demo_configs) >= 4  # each bootstrap retried its CONFIG, and more than once
