@@ -331,11 +331,11 @@ class Daemon:
             self._oneshots.append(self._led_command(led))
         if decision.picture is not None:
             self._save_picture_soon(decision.picture, now)
+        if decision.ready and not decision.shutting_down and not (decision.keepalive and self.healthy(now)):
+            return []  # withhold the keep-alive; queued CONFIGs stay queued for a healthy tick
         commands = self.navdata.pending_commands()
         if not decision.ready:
             return commands
-        if not decision.shutting_down and not (decision.keepalive and self.healthy(now)):
-            return []
         while self._oneshots:
             commands.append(self._oneshots.popleft())
         motion = decision.motion
@@ -563,16 +563,16 @@ class Daemon:
     def _write_picture(self, frame: DecodedFrame, meta: dict[str, Any]) -> str:
         folder = self._pictures_dir()
         folder.mkdir(parents=True, exist_ok=True)
-        stamp = datetime.now(UTC).strftime("%Y%m%dT%H%M%S.%fZ")
-        base = folder / f"{stamp}_f{frame.frame_number:06d}_{meta['gesture']}"
+        stamp = datetime.now(UTC).strftime("%Y%m%dT%H%M%S_%fZ")
+        name = f"{stamp}_f{frame.frame_number:06d}_{meta['gesture']}"
         ok, data = cv2.imencode(
             ".jpg", frame.image, [cv2.IMWRITE_JPEG_QUALITY, self.settings.pictures.jpeg_quality]
         )
         if not ok:
             raise OSError("JPEG encoding failed")
-        base.with_suffix(".jpg").write_bytes(data.tobytes())
-        base.with_suffix(".json").write_text(json.dumps(meta, indent=2) + "\n")
-        return str(base.with_suffix(".jpg"))
+        (folder / f"{name}.jpg").write_bytes(data.tobytes())
+        (folder / f"{name}.json").write_text(json.dumps(meta, indent=2) + "\n")
+        return str(folder / f"{name}.jpg")
 
     def _picture_written(self, fut: asyncio.Future[str]) -> None:
         try:
