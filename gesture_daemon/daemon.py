@@ -515,7 +515,7 @@ class Daemon:
         ]
         self.settings = new
         self.pilot.feed(ConfigReloaded(new), self._clock())
-        self.log.info("config_reloaded", path=str(self.config_path), needs_restart=restart_needed)
+        self.log.info("config_reload_applied", path=str(self.config_path), needs_restart=restart_needed)
         self.notifier.ready(self.status_text())
         return True
 

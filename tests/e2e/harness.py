@@ -21,7 +21,7 @@ from gesture_daemon.config import Settings, parse_settings
 from gesture_daemon.daemon import Daemon
 from gesture_daemon.logs import configure_logging
 from gesture_daemon.sim.scenario import parse_scenario
-from gesture_daemon.sim.simulator import Simulator, SimPorts
+from gesture_daemon.sim.simulator import SimPorts, Simulator
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -78,6 +78,7 @@ async def fly(
     recognizer_factory: Callable[[], Any] | None = None,
     during: Callable[[Simulator, Daemon], Awaitable[None]] | None = None,
     timeout_s: float = 120.0,
+    daemon_class: type[Daemon] = Daemon,
 ) -> Flight:
     """Fly ``scenario`` with the daemon; return when the daemon exits (or fail after ``timeout_s``)."""
     settings = settings or settings_for(tmp_path)

@@ -23,7 +23,7 @@ from gesture_daemon.ardrone.at import REF_BASE, REF_TAKEOFF_BIT
 from gesture_daemon.commands.run import _with_sim_ports
 from gesture_daemon.daemon import Daemon
 from gesture_daemon.sim.scenario import parse_scenario
-from gesture_daemon.sim.simulator import Simulator, SimPorts
+from gesture_daemon.sim.simulator import SimPorts, Simulator
 
 from .harness import ROOT, fly, settings_for
 
@@ -53,8 +53,10 @@ def test_sigterm_in_flight_lands_then_exits_zero(tmp_path: Path) -> None:
     log = tmp_path / "log.jsonl"
     summary = tmp_path / "summary.json"
     proc = subprocess.Popen(
-        [sys.executable, "-m", "gesture_daemon.cli", "run", "--simulate", "--scenario", str(scenario)]
-        + ["--config", str(cfg), "--log-file", str(log), "--summary-json", str(summary)],
+        [
+            *(sys.executable, "-m", "gesture_daemon.cli", "run", "--simulate", "--scenario", str(scenario)),
+            *("--config", str(cfg), "--log-file", str(log), "--summary-json", str(summary)),
+        ],
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
