@@ -10,7 +10,7 @@ Every field's ``description`` is user documentation: the README's config table i
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
@@ -80,7 +80,9 @@ class DroneConfig(_Model):
         8.0, gt=0, description="Cap of the video reconnect delay, in seconds."
     )
     video_read_timeout_s: float = Field(
-        2.0, gt=0, description="A video stream silent this long is treated as dead and reconnected, in seconds."
+        2.0,
+        gt=0,
+        description="A video stream silent this long is treated as dead and reconnected, in seconds.",
     )
     navdata_local_port: int = Field(
         0, ge=0, le=65535, description="Local UDP port navdata is received on (0 = any free port)."
@@ -173,13 +175,16 @@ class VisionConfig(_Model):
         0.75, ge=0.1, le=4.0, description="Tracking window margin on each side, in box sizes."
     )
     near_box_px: int = Field(
-        64, ge=0, description="Boxes at least this big are searched with `near_scale_factor` (0 = off), in px."
+        64,
+        ge=0,
+        description="Boxes at least this big are searched with `near_scale_factor` (0 = off), in px.",
     )
     near_scale_factor: float = Field(
         1.15, gt=1.0, le=2.0, description="Pyramid step for boxes of at least `near_box_px`."
     )
     contrast_stretch: bool = Field(
-        True, description="Stretch each grey frame's contrast first, so dim hands pass OpenCV's variance gate."
+        True,
+        description="Stretch each grey frame's contrast first, so dim hands pass OpenCV's variance gate.",
     )
     search_slices: int = Field(
         3, ge=1, le=16, description="Frames a whole-frame sweep is spread over when nothing is tracked."
@@ -253,7 +258,10 @@ class ControlConfig(_Model):
         0.15, gt=0, description="Dead band around the stand-off distance, in metres."
     )
     takeoff_timeout_s: float = Field(
-        5.0, gt=0, le=30, description="Take-off not started this long after the command: give up (land bit), in s."
+        5.0,
+        gt=0,
+        le=30,
+        description="Take-off not started this long after the command: give up (land bit), in s.",
     )
     mapping: dict[FlightPhase, dict[str, list[Binding]]] = Field(
         default_factory=_default_mapping,
@@ -405,23 +413,51 @@ class ConfigError(UserInputError):
         super().__init__(f"{source}: " + "; ".join(str(p) for p in problems))
 
 
-def _short(value: Any) -> str:
+def short_repr(value: Any) -> str:
+    """A value as it goes into a problem line: its repr, cut to 60 characters."""
     text = repr(value)
     return text if len(text) <= 60 else text[:57] + "..."
 
 
-def _problems(err: ValidationError) -> list[ConfigProblem]:
+def validation_problems(
+    err: ValidationError, relabel: Callable[[dict[str, Any]], tuple[list[str], str] | None] | None = None
+) -> list[ConfigProblem]:
+    """One ``ConfigProblem`` per pydantic error: dotted path, the bad value, what was expected.
+
+    ``relabel(error)`` may return a better (path parts, message) for an error, or None to keep it.
+    """
     out = []
     for e in err.errors(include_url=False):
-        path = ".".join(str(p) for p in e["loc"]) or "(top level)"
+        loc = [str(p) for p in e["loc"]]
         msg = e["msg"]
         if e["type"] == "extra_forbidden":
             msg = "no such key (check its spelling and section)"
         elif msg.startswith("Value error, "):
             msg = msg[len("Value error, ") :]
-        value = "(missing)" if e["type"] == "missing" else _short(e.get("input"))
-        out.append(ConfigProblem(path=path, value=value, expected=msg))
+        better = relabel(dict(e)) if relabel is not None else None
+        if better is not None:
+            loc, msg = better
+        value = "(missing)" if e["type"] == "missing" else short_repr(e.get("input"))
+        out.append(ConfigProblem(path=".".join(loc) or "(top level)", value=value, expected=msg))
     return out
+
+
+def read_yaml_file(path: Path | str) -> Any:
+    """Parsed YAML of a file; a missing, unreadable or malformed file is a ``ConfigError``."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(str(p), [ConfigProblem("(file)", str(p), "an existing YAML file")]) from None
+    except (OSError, UnicodeDecodeError) as err:
+        reason = getattr(err, "strerror", None) or "not UTF-8 text"
+        raise ConfigError(str(p), [ConfigProblem("(file)", str(p), f"a readable file ({reason})")]) from None
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark is not None else "somewhere"
+        raise ConfigError(str(p), [ConfigProblem("(syntax)", where, "valid YAML")]) from None
 
 
 def parse_settings(data: Any, source: str = "<config>") -> Settings:
@@ -429,31 +465,16 @@ def parse_settings(data: Any, source: str = "<config>") -> Settings:
     if data is None:
         data = {}
     if not isinstance(data, dict):
-        raise ConfigError(source, [ConfigProblem("(top level)", _short(data), "a mapping of sections")])
+        raise ConfigError(source, [ConfigProblem("(top level)", short_repr(data), "a mapping of sections")])
     try:
         return Settings.model_validate(data)
     except ValidationError as err:
-        raise ConfigError(source, _problems(err)) from None
+        raise ConfigError(source, validation_problems(err)) from None
 
 
 def load_settings(path: Path | str) -> Settings:
     """Read and validate a YAML config file; every failure is a ``ConfigError`` naming the key."""
-    p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ConfigError(str(p), [ConfigProblem("(file)", str(p), "an existing YAML file")]) from None
-    except OSError as err:
-        raise ConfigError(
-            str(p), [ConfigProblem("(file)", str(p), f"a readable file ({err.strerror})")]
-        ) from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as err:
-        mark = getattr(err, "problem_mark", None)
-        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark is not None else "somewhere"
-        raise ConfigError(str(p), [ConfigProblem("(syntax)", where, "valid YAML")]) from None
-    return parse_settings(data, str(p))
+    return parse_settings(read_yaml_file(path), str(path))
 
 
 def settings_to_yaml(settings: Settings) -> str:
@@ -476,6 +497,6 @@ def iter_fields(model: type[BaseModel] = Settings, prefix: str = "") -> Iterator
         yield (
             key,
             type_name,
-            _short(default if not isinstance(default, Path) else str(default)),
+            short_repr(default if not isinstance(default, Path) else str(default)),
             (field.description or ""),
         )

@@ -31,10 +31,16 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from gesture_daemon.config import GESTURES, ConfigError, ConfigProblem
+from gesture_daemon.config import (
+    GESTURES,
+    ConfigError,
+    ConfigProblem,
+    read_yaml_file,
+    short_repr,
+    validation_problems,
+)
 from gesture_daemon.sim.faults import Fault
 
 ScenarioGesture = Literal["palm", "fist", "go", "v_shape", "little_finger", "none", "other"]
@@ -100,31 +106,23 @@ class Scenario(_Model):
         return last
 
 
-def _short(value: Any) -> str:
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
-
-
-def _problems(err: ValidationError) -> list[ConfigProblem]:
-    out = []
-    for e in err.errors(include_url=False):
-        # Drop pydantic's union-branch tags (e.g. `faults.0.at_loss.percent` -> `faults.0.percent`).
-        loc = [str(p) for p in e["loc"]]
-        if len(loc) >= 3 and loc[0] == "faults" and not loc[2].isdigit():
-            loc = [loc[0], loc[1], *loc[3:]] if len(loc) > 3 else [*loc[:2], loc[2]]
-        path = ".".join(loc) or "(top level)"
-        msg = e["msg"]
-        if e["type"] == "extra_forbidden":
-            msg = "no such key (check its spelling)"
-        elif e["type"] == "union_tag_invalid":
-            msg = "a known fault type: " + str(e.get("ctx", {}).get("expected_tags", ""))
-        elif e["type"] == "union_tag_not_found":
-            msg = "a `fault:` key naming the fault type"
-        elif msg.startswith("Value error, "):
-            msg = msg[len("Value error, ") :]
-        value = "(missing)" if e["type"] == "missing" else _short(e.get("input"))
-        out.append(ConfigProblem(path=path, value=value, expected=msg))
-    return out
+def _relabel(error: dict[str, Any]) -> tuple[list[str], str] | None:
+    # Drop pydantic's union-branch tags (e.g. `faults.0.at_loss.percent` -> `faults.0.percent`).
+    loc = [str(p) for p in error["loc"]]
+    msg = str(error["msg"])
+    changed = False
+    if len(loc) >= 3 and loc[0] == "faults" and not loc[2].isdigit():
+        loc = [loc[0], loc[1], *loc[3:]] if len(loc) > 3 else [*loc[:2], loc[2]]
+        changed = True
+    if error["type"] == "extra_forbidden":
+        msg, changed = "no such key (check its spelling)", True
+    elif error["type"] == "union_tag_invalid":
+        msg, changed = "a known fault type: " + str(error.get("ctx", {}).get("expected_tags", "")), True
+    elif error["type"] == "union_tag_not_found":
+        msg, changed = "a `fault:` key naming the fault type", True
+    elif msg.startswith("Value error, "):
+        msg, changed = msg[len("Value error, ") :], True
+    return (loc, msg) if changed else None
 
 
 def parse_scenario(data: Any, source: str = "<scenario>") -> Scenario:
@@ -132,31 +130,16 @@ def parse_scenario(data: Any, source: str = "<scenario>") -> Scenario:
     if data is None:
         data = {}
     if not isinstance(data, dict):
-        raise ConfigError(source, [ConfigProblem("(top level)", _short(data), "a mapping")])
+        raise ConfigError(source, [ConfigProblem("(top level)", short_repr(data), "a mapping")])
     try:
         return Scenario.model_validate(data)
     except ValidationError as err:
-        raise ConfigError(source, _problems(err)) from None
+        raise ConfigError(source, validation_problems(err, _relabel)) from None
 
 
 def load_scenario(path: Path | str) -> Scenario:
     """Read and validate a scenario YAML file."""
-    p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ConfigError(str(p), [ConfigProblem("(file)", str(p), "an existing YAML file")]) from None
-    except OSError as err:
-        raise ConfigError(
-            str(p), [ConfigProblem("(file)", str(p), f"a readable file ({err.strerror})")]
-        ) from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as err:
-        mark = getattr(err, "problem_mark", None)
-        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark is not None else "somewhere"
-        raise ConfigError(str(p), [ConfigProblem("(syntax)", where, "valid YAML")]) from None
-    return parse_scenario(data, str(p))
+    return parse_scenario(read_yaml_file(path), str(path))
 
 
 @dataclass(frozen=True)
