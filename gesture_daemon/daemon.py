@@ -33,7 +33,7 @@ import math
 import os
 import signal
 import socket
-import statistics
+import sys
 import time
 from collections import Counter, deque
 from collections.abc import Callable
@@ -72,6 +72,9 @@ HEALTH_STALE_S = 3.0
 
 MAX_PAVE_BACKLOG = 90
 """PaVE frames waiting for the decoder; beyond this the oldest are dropped (3 s of video)."""
+
+GIL_SWITCH_INTERVAL_S = 0.001
+"""How often CPython hands the GIL to another thread (its default is 5 ms)."""
 
 LAND_MARGIN_S = 2.0
 """Extra time past ``shutdown.land_timeout_s`` before the daemon gives up waiting for the pilot."""
@@ -601,6 +604,9 @@ class Daemon:
     async def run(self) -> int:
         """Fly until stopped. Returns the process exit code."""
         self.summary.started_s = self._clock()
+        # The classifier and decoder threads hold the GIL between OpenCV calls; a shorter switch
+        # interval than CPython's 5 ms lets the command loop's tick in sooner (lower jitter).
+        sys.setswitchinterval(GIL_SWITCH_INTERVAL_S)
         self.pool = ClassifierPool(
             self.frame_queue,
             self._recognizer_factory,
@@ -715,14 +721,3 @@ class Daemon:
         if self.simulator is not None:
             out["simulator"] = {"track": list(self.sim_track)}
         return out
-
-
-def percentile(values: list[float], q: float) -> float:
-    """The q-quantile of ``values`` (nearest rank); NaN for an empty list."""
-    if not values:
-        return math.nan
-    ordered = sorted(values)
-    return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
-
-
-__all__ = ["Daemon", "Narrator", "RunSummary", "percentile", "statistics"]

@@ -17,6 +17,7 @@ from __future__ import annotations
 import asyncio
 import collections
 import concurrent.futures
+import multiprocessing
 import threading
 import time
 from collections.abc import Awaitable, Callable
@@ -198,8 +199,13 @@ class ClassifierPool:
         self._log = get_logger("classifier_pool")
         self._executor: concurrent.futures.Executor
         if kind == "process":
+            # spawn, not fork: the daemon has threads (decoder, classifiers, encoder) that a fork would
+            # copy mid-lock
             self._executor = concurrent.futures.ProcessPoolExecutor(
-                max_workers=workers, initializer=_process_init, initargs=(factory,)
+                max_workers=workers,
+                initializer=_process_init,
+                initargs=(factory,),
+                mp_context=multiprocessing.get_context("spawn"),
             )
         else:
             self._executor = concurrent.futures.ThreadPoolExecutor(

@@ -128,3 +128,26 @@ async def test_pool_survives_a_recognizer_error() -> None:
         await runner
     assert pool.stats.errors == 1
     assert [r.frame_number for r in results] == [4]
+
+
+class EchoRecognizer:
+    """Picklable: used by a real process pool."""
+
+    def recognize(self, frame: np.ndarray) -> int:
+        return int(frame[0, 0])
+
+
+async def test_process_pool_classifies_in_worker_processes() -> None:
+    q = FrameQueue(1)
+    results: list[Classified] = []
+    pool = ClassifierPool(q, EchoRecognizer, results.append, workers=1, kind="process", max_age_s=30.0)
+    runner = asyncio.create_task(pool.run())
+    q.put(_frame(9))
+    for _ in range(3000):  # a spawned worker imports numpy first
+        if results:
+            break
+        await asyncio.sleep(0.01)
+    runner.cancel()
+    with pytest.raises(asyncio.CancelledError):
+        await runner
+    assert [r.detection for r in results] == [9]
