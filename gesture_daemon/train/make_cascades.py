@@ -468,6 +468,12 @@ def train_one(
     }
 
 
+MAX_THRESHOLD_LOSS = 0.05
+"""A score threshold may drop at most this share of a gesture's correct calibration detections."""
+
+CALIBRATION_PER_GESTURE = 60
+CALIBRATION_NEGATIVES = 400
+
 CALIBRATION_SEED_BASE = 20_000_000
 """Calibration renders (distance constant, score thresholds) use seeds from here."""
 
@@ -494,7 +500,9 @@ def calibrate(
     to the box height over correct detections, which makes the median distance error zero.
     score_thresholds: per gesture, the lowest threshold at which that gesture's detections on the
     gesture-free frames stay within ``fp_per_1000 / 5`` per 1,000 frames (a fifth of the budget
-    each), never above what would drop more than 2 % of its correct detections unless needed.
+    each), but never so high that it drops more than ``MAX_THRESHOLD_LOSS`` of its correct
+    detections (accuracy first; the false positives left are reported, and the debouncer's
+    K-of-N rule absorbs isolated ones).
     """
     import multiprocessing
 
@@ -542,6 +550,9 @@ def calibrate(
         allowed = int(fp_per_1000 / len(GESTURES) * n_free / 1000.0)
         negs = sorted(neg_scores[g], reverse=True)
         thr = 0.0 if len(negs) <= allowed else negs[allowed] + 1e-4
+        pos = sorted(pos_scores[g])
+        if pos:  # never give up more than MAX_THRESHOLD_LOSS of the correct detections
+            thr = min(thr, pos[int(MAX_THRESHOLD_LOSS * len(pos))])
         out["score_thresholds"][g] = round(thr, 4)
         kept = sum(s >= thr for s in pos_scores[g])
         out.setdefault("kept_positive_share", {})[g] = round(kept / max(1, len(pos_scores[g])), 3)
@@ -561,6 +572,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument(
         "--stages", type=int, default=0, help="override every cascade's stage count (0 = keep)"
     )
+    parser.add_argument(
+        "--resume", action="store_true", help="reuse the work folder's material and continue saved stages"
+    )
+    parser.add_argument(
+        "--calibrate-only", action="store_true", help="only fit distance and thresholds for --out"
+    )
     args = parser.parse_args(argv)
     return run(args)
 
@@ -568,7 +585,9 @@ def main(argv: Sequence[str] | None = None) -> int:
 def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     if args.calibrate_only:
-        print(json.dumps(calibrate(out, 120, 600, args.workers), indent=1))
+        print(
+            json.dumps(calibrate(out, CALIBRATION_PER_GESTURE, CALIBRATION_NEGATIVES, args.workers), indent=1)
+        )
         return 0
     work = Path(args.work)
     hands = Path(args.hands) if args.hands else None
@@ -588,7 +607,7 @@ def run(args: argparse.Namespace) -> int:
         # The material is a pure function of the seed and the inputs: reuse it, and let the
         # trainer continue from the stages it saved (it trains exactly what a fresh run would).
         summary = json.loads((work / "summary.json").read_text(encoding="utf-8"))
-        sets = {g: _read_lists(g, work, summary["sets"][g]) for g in GESTURES}
+        sets = {g: _read_lists(g, work, summary["sets"][g]) for g in gestures}
     else:
         if work.exists():
             shutil.rmtree(work)
@@ -606,26 +625,31 @@ def run(args: argparse.Namespace) -> int:
             work, synth_counts, args.synth_negatives, 3, args.workers
         )
         sets = build_sets(work, real_pos, real_hands, real_bg, synth_pos, synth_ctx, synth_bg)
+        for gs in sets.values():
+            _write_lists(gs, work / "lists" / gs.gesture)
         summary["prepare_s"] = round(time.monotonic() - t0, 1)
-    summary["sets"] = {
-        g: {
-            "positives_real": s.real_positives,
-            "positives_synthetic": s.synth_positives,
-            "negative_images_real": s.real_negatives,
-            "negative_images_synthetic": s.synth_negatives,
+    summary.setdefault("sets", {}).update(
+        {
+            g: {
+                "positives_real": s.real_positives,
+                "positives_synthetic": s.synth_positives,
+                "negative_images_real": s.real_negatives,
+                "negative_images_synthetic": s.synth_negatives,
+            }
+            for g, s in sets.items()
         }
-        for g, s in sets.items()
-    }
+    )
     print(json.dumps(summary, indent=1))
     if args.prepare_only:
         (work / "summary.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
         return 0
-    summary["cascades"] = {}
-    for k, g in enumerate(gestures):
+    summary.setdefault("cascades", {})
+    for g in gestures:
         params = PARAMS[g] if args.stages <= 0 else replace(PARAMS[g], stages=args.stages)
-        summary["cascades"][g] = train_one(sets[g], work, out, params, args.seed + k, args.workers)
+        seed = args.seed + GESTURES.index(g)
+        summary["cascades"][g] = train_one(sets[g], work, out, params, seed, args.workers)
         (work / "summary.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
-    summary["calibration"] = calibrate(out, 120, 600, args.workers)
+    summary["calibration"] = calibrate(out, CALIBRATION_PER_GESTURE, CALIBRATION_NEGATIVES, args.workers)
     (work / "summary.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
     print(json.dumps(summary["calibration"], indent=1))
     print(f"wrote {', '.join(str(out / (g + '.xml')) for g in gestures)}; summary in {work / 'summary.json'}")

@@ -55,6 +55,9 @@ GROUP_EPS = 0.2
 SUPPORT_HALF = 4.0
 """Member count at which the support term of the score is one half."""
 
+TRACK_REFRESH_FRAMES = 8
+"""While tracking, every this many frames one slice of the whole frame is swept as well."""
+
 OVERLAP_IOU = 0.3
 """Boxes of two gestures overlapping this much are taken to be the same hand."""
 
@@ -315,6 +318,7 @@ class Recognizer:
         self._window = max(windows, key=lambda wh: wh[0] * wh[1])
         self._last: Detection | None = None
         self._slice = 0
+        self._tracked_frames = 0
         self.track_hits = 0
         self.full_searches = 0
 
@@ -332,6 +336,7 @@ class Recognizer:
         """Forget the last detection and start the next sweep from its first slice."""
         self._last = None
         self._slice = 0
+        self._tracked_frames = 0
 
     # -- scanning -----------------------------------------------------------------------------
 
@@ -420,16 +425,24 @@ class Recognizer:
         h, w = grey.shape[:2]
         thresholds = self.config.score_thresholds
         winner: Candidate | None = None
+        tracked: list[Candidate] = []
         if self.config.tracking and self._last is not None:
-            winner = resolve(self._track(grey, self._last.box), thresholds)
+            tracked = self._track(grey, self._last.box)
+            winner = resolve(tracked, thresholds)
             if winner is not None:
                 self.track_hits += 1
-        if winner is None:
+                self._tracked_frames += 1
+        refresh = winner is not None and self._tracked_frames % TRACK_REFRESH_FRAMES == 0
+        if winner is None or refresh:
+            # Nothing tracked: sweep the next slice. While tracking, every TRACK_REFRESH_FRAMES-th
+            # frame also sweeps one, so a better candidate elsewhere can take over.
             self.full_searches += 1
             slices = split_levels(self.full_factors(w, h), self.config.search_slices)
             part = slices[self._slice % len(slices)]
             self._slice = (self._slice + 1) % len(slices)
-            winner = resolve(self._scan_levels(grey, part), thresholds)
+            winner = resolve([*tracked, *self._scan_levels(grey, part)], thresholds)
+        if winner is None:
+            self._tracked_frames = 0
         detection = None if winner is None else self._detection(winner, w, h)
         self._last = detection
         return detection
