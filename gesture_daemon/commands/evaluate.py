@@ -14,7 +14,6 @@ from typing import Any
 
 from gesture_daemon.commands.detect import settings_and_base
 from gesture_daemon.errors import UserInputError
-from gesture_daemon.logs import get_logger
 from gesture_daemon.train.evaluate import evaluate, load_dataset
 from gesture_daemon.train.report import summary_text, write_report
 from gesture_daemon.vision.recognizer import Recognizer
@@ -49,8 +48,6 @@ def run(args: argparse.Namespace) -> int:
     data = Path(args.data)
     samples = load_dataset(data, args.labels)
     recognizer = Recognizer(settings.vision, base)
-    log = get_logger("evaluate")
-    log.debug("evaluation_started", dataset=str(data), frames=len(samples))
     result = evaluate(recognizer, samples, dataset=str(data))
     result.cascades = {
         g: {"stages": i.stages, "weak_classifiers": i.weak_classifiers}

@@ -515,9 +515,8 @@ def calibrate(
     jobs += [("other" if i % 10 < 7 else "none", 9, i) for i in range(negatives)]
     with multiprocessing.get_context("fork").Pool(max(1, workers)) as pool:
         frames = list(pool.imap(_render_calibration, jobs, chunksize=8))
-    rec = Recognizer(
-        VisionConfig(cascades_dir=cascades.resolve(), score_thresholds=dict.fromkeys(GESTURES, 0.0))
-    )
+    present = {g: f"{g}.xml" for g in GESTURES if (cascades / f"{g}.xml").is_file()}
+    rec = Recognizer(VisionConfig(cascades_dir=cascades.resolve(), cascades=present))
     camera = CameraConfig()
     pos_scores: dict[str, list[float]] = {g: [] for g in GESTURES}
     neg_scores: dict[str, list[float]] = {g: [] for g in GESTURES}
@@ -543,7 +542,7 @@ def calibrate(
                 if top is not None:
                     neg_scores[g].append(top)
     out: dict[str, Any] = {"hand_per_box": {}, "score_thresholds": {}, "gesture_free_frames": n_free}
-    for g in GESTURES:
+    for g in present:
         if heights[g]:
             hs, ds = zip(*heights[g], strict=True)
             out["hand_per_box"][g] = round(fit_hand_per_box(hs, ds, camera, 640, 360), 4)
