@@ -163,11 +163,23 @@ class VisionConfig(_Model):
     min_size_px: int = Field(24, ge=8, description="Smallest hand box searched, in pixels.")
     max_size_px: int = Field(0, ge=0, description="Largest hand box searched, in pixels (0 = frame size).")
     score_thresholds: dict[str, float] = Field(
-        default_factory=lambda: dict.fromkeys(GESTURES, 0.0),
+        default_factory=lambda: {
+            "fist": 0.3206,
+            "palm": 0.3555,
+            "go": 0.2928,
+            "v_shape": 0.3608,
+            "little_finger": 0.3727,
+        },
         description="Minimum recognizer score per gesture.",
     )
     hand_per_box: dict[str, float] = Field(
-        default_factory=lambda: dict.fromkeys(GESTURES, 1.0),
+        default_factory=lambda: {
+            "fist": 0.9168,
+            "palm": 1.0406,
+            "go": 1.0091,
+            "v_shape": 1.0169,
+            "little_finger": 0.9888,
+        },
         description="True hand height over detected box height, per gesture (fitted on synthetic frames).",
     )
     tracking: bool = Field(True, description="Search around the last detection first, then the whole frame.")
