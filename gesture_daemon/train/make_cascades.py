@@ -491,6 +491,40 @@ def _render_calibration(
     return gesture, scene.image, scene.box, scene.truth.distance_m
 
 
+def tune_thresholds(frame_cands: Sequence[tuple[str, Any, list[Any]]], rounds: int = 3) -> dict[str, float]:
+    """Per-gesture score thresholds chosen jointly on whole calibration frames: coordinate ascent
+    on (correct gesture frames - false-positive gesture-free frames), each frame resolved exactly
+    as the recognizer resolves it (a false detection elsewhere that outscores the hand costs the
+    frame, so raising another gesture's threshold can win frames back)."""
+    from gesture_daemon.train.evaluate import box_matches
+    from gesture_daemon.vision.recognizer import resolve
+
+    def objective(thr: dict[str, float]) -> int:
+        total = 0
+        for gesture, box, cands in frame_cands:
+            w = resolve(cands, thr)
+            if gesture in GESTURES and box is not None:
+                total += int(w is not None and w.gesture == gesture and box_matches(w.box, box))
+            elif w is not None:
+                total -= 1
+        return total
+
+    thr = dict.fromkeys(GESTURES, 0.0)
+    grid = [round(0.25 + 0.01 * k, 2) for k in range(46)]
+    best = objective(thr)
+    for _ in range(rounds):
+        changed = False
+        for g in GESTURES:
+            for t in grid:
+                trial = {**thr, g: t}
+                v = objective(trial)
+                if v > best:
+                    best, thr, changed = v, trial, True
+        if not changed:
+            break
+    return thr
+
+
 def calibrate(
     cascades: Path, per_gesture: int, negatives: int, workers: int, fp_per_1000: float = 1.0
 ) -> dict[str, Any]:
@@ -511,19 +545,21 @@ def calibrate(
     from gesture_daemon.vision.distance import fit_hand_per_box
     from gesture_daemon.vision.recognizer import Recognizer
 
-    jobs = [(g, k, i) for k, g in enumerate(GESTURES) for i in range(per_gesture)]
+    present = {g: f"{g}.xml" for g in GESTURES if (cascades / f"{g}.xml").is_file()}
+    jobs = [(g, k, i) for k, g in enumerate(GESTURES) if g in present for i in range(per_gesture)]
     jobs += [("other" if i % 10 < 7 else "none", 9, i) for i in range(negatives)]
     with multiprocessing.get_context("fork").Pool(max(1, workers)) as pool:
         frames = list(pool.imap(_render_calibration, jobs, chunksize=8))
-    present = {g: f"{g}.xml" for g in GESTURES if (cascades / f"{g}.xml").is_file()}
     rec = Recognizer(VisionConfig(cascades_dir=cascades.resolve(), cascades=present))
     camera = CameraConfig()
     pos_scores: dict[str, list[float]] = {g: [] for g in GESTURES}
     neg_scores: dict[str, list[float]] = {g: [] for g in GESTURES}
     heights: dict[str, list[tuple[float, float]]] = {g: [] for g in GESTURES}
     n_free = 0
+    frame_cands: list[tuple[str, tuple[int, int, int, int] | None, list[Any]]] = []
     for gesture, image, box, distance in frames:
         cands = rec.candidates(image)
+        frame_cands.append((gesture, box, cands))
         if gesture in GESTURES and box is not None:
             for c in cands:
                 if c.gesture == gesture and box_matches(c.box, box):
@@ -542,6 +578,8 @@ def calibrate(
                 if top is not None:
                     neg_scores[g].append(top)
     out: dict[str, Any] = {"hand_per_box": {}, "score_thresholds": {}, "gesture_free_frames": n_free}
+    if len(present) == len(GESTURES):
+        out["score_thresholds_joint"] = tune_thresholds(frame_cands)
     for g in present:
         if heights[g]:
             hs, ds = zip(*heights[g], strict=True)

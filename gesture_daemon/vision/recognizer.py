@@ -362,22 +362,26 @@ class Recognizer:
         rects: dict[str, list[np.ndarray]] = {c.gesture: [] for c in self._cascades}
         weights: dict[str, list[np.ndarray]] = {c.gesture: [] for c in self._cascades}
         for f in factors:
-            size = (round(w / f), round(h / f))
+            # OpenCV steps 2 px at factors below 2 and 1 px from 2 on; to keep that density, a
+            # level at f >= 2 is handed over at twice its size and scanned at factor 2.
+            k = 2.0 if f >= 2.0 else 1.0
+            size = (round(w * k / f), round(h * k / f))
             level = grey if f == 1.0 else cv2.resize(grey, size, interpolation=cv2.INTER_LINEAR)
             for c in self._cascades:
                 ww, wh = c.info.window
-                if size[0] <= ww or size[1] <= wh:
+                win = (round(ww * k), round(wh * k))
+                if size[0] <= win[0] or size[1] <= win[1]:
                     continue
                 found, _levels, lw = c.classifier.detectMultiScale3(
                     level,
                     scaleFactor=2.0,
                     minNeighbors=0,
-                    minSize=(ww, wh),
-                    maxSize=(ww, wh),
+                    minSize=win,
+                    maxSize=win,
                     outputRejectLevels=True,
                 )
                 if len(found):
-                    r = np.asarray(found, dtype=np.float64).reshape(-1, 4) * f
+                    r = np.asarray(found, dtype=np.float64).reshape(-1, 4) * (f / k)
                     rects[c.gesture].append(np.rint(r).astype(np.int64))
                     weights[c.gesture].append(np.asarray(lw, dtype=np.float64).reshape(-1))
         return self._group(rects, weights, offset)
