@@ -166,8 +166,8 @@ class Narrator:
     def event(self, now: float, name: str, fields: dict[str, Any]) -> None:
         """Narrate a structured event if it is one a person cares about."""
         tag = self._EVENTS.get(name)
-        if tag is None:
-            return
+        if tag is None or fields.get("reason") == "landing_latched":
+            return  # the fist still held while the drone lands says nothing new
         keys = (
             "gesture",
             "command",
@@ -415,7 +415,8 @@ class Daemon:
             if not self._pave_backlog:
                 self._pave_event.clear()
                 with contextlib.suppress(TimeoutError):
-                    await asyncio.wait_for(self._pave_event.wait(), 0.5)
+                    async with asyncio.timeout(0.5):
+                        await self._pave_event.wait()
                 continue
             batch = list(self._pave_backlog)
             self._pave_backlog.clear()
@@ -524,6 +525,9 @@ class Daemon:
 
     async def _wait_stop(self) -> None:
         await self._stop_event.wait()
+        # Stop the links by their own flags as well as by cancellation: a cancellation that lands
+        # just as a read completes can be lost, and a lost one must not keep the daemon alive.
+        self.video.stop()
         raise _Stop(self._stop_reason or "stop")
 
     async def _scenario_task(self) -> None:
@@ -595,10 +599,20 @@ class Daemon:
         for sig in (signal.SIGTERM, signal.SIGINT):
             loop.add_signal_handler(sig, self.request_stop, sig.name)
         loop.add_signal_handler(signal.SIGHUP, self._reload_event.set)
+        loop.add_signal_handler(signal.SIGUSR1, self.dump_tasks)
+
+    def dump_tasks(self) -> None:
+        """SIGUSR1: log every asyncio task with where it is waiting (for a daemon that seems stuck)."""
+        for task in asyncio.all_tasks():
+            frames = task.get_stack(limit=8)
+            where = [
+                f"{f.f_code.co_filename.rsplit('/', 1)[-1]}:{f.f_lineno} {f.f_code.co_name}" for f in frames
+            ]
+            self.log.warning("task_dump", task=task.get_name(), done=task.done(), stack=where)
 
     def _remove_signals(self) -> None:
         loop = asyncio.get_running_loop()
-        for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
+        for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGUSR1):
             loop.remove_signal_handler(sig)
 
     async def run(self) -> int:

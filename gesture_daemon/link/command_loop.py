@@ -224,7 +224,8 @@ class CommandLoop:
             await asyncio.sleep(0)
             return
         with contextlib.suppress(TimeoutError):
-            await asyncio.wait_for(self._stop.wait(), delay)
+            async with asyncio.timeout(delay):
+                await self._stop.wait()
 
     def period_stats(self) -> PeriodStats:
         """p50, p99 and max of the measured tick periods (NaN before two ticks)."""

@@ -250,7 +250,8 @@ class NavdataLink:
                     raise self._failure
                 self.poll(self._clock())
                 with contextlib.suppress(TimeoutError):
-                    await asyncio.wait_for(self._stop.wait(), self.poll_interval_s)
+                    async with asyncio.timeout(self.poll_interval_s):
+                        await self._stop.wait()
             if self._failure is not None:
                 raise self._failure
         finally:

@@ -143,14 +143,14 @@ class VideoLink:
             self.delays = [*self.delays[-15:], delay]
             log.debug("video_reconnect_wait", delay_s=round(delay, 3))
             with contextlib.suppress(TimeoutError):
-                await asyncio.wait_for(self._stop.wait(), delay)
+                async with asyncio.timeout(delay):
+                    await self._stop.wait()
 
     async def _session(self) -> bool:
         """One connection attempt and its read loop; True if it delivered at least one frame."""
         try:
-            reader, writer = await asyncio.wait_for(
-                asyncio.open_connection(self.host, self.port, limit=self.chunk_size), self.connect_timeout_s
-            )
+            async with asyncio.timeout(self.connect_timeout_s):
+                reader, writer = await asyncio.open_connection(self.host, self.port, limit=self.chunk_size)
         except (OSError, TimeoutError) as err:
             self.connect_failures += 1
             log.info("video_connect_failed", host=self.host, port=self.port, error=type(err).__name__)
@@ -166,7 +166,8 @@ class VideoLink:
         try:
             while not self._stop.is_set():
                 try:
-                    data = await asyncio.wait_for(reader.read(self.chunk_size), self.read_timeout_s)
+                    async with asyncio.timeout(self.read_timeout_s):
+                        data = await reader.read(self.chunk_size)
                 except TimeoutError:
                     reason = "read_timeout"
                     break
@@ -201,7 +202,8 @@ class VideoLink:
             self._writer = None
             writer.close()
             with contextlib.suppress(OSError, TimeoutError):
-                await asyncio.wait_for(writer.wait_closed(), 1.0)
+                async with asyncio.timeout(1.0):
+                    await writer.wait_closed()
             self.disconnects += 1
             log.info("video_disconnected", reason=reason, frames=frames, buffered=parser.buffered)
         return frames > 0
