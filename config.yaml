@@ -127,6 +127,8 @@ control:
   debounce_k: 4
   # ... of the last N classified frames. Default: 6.
   debounce_n: 6
+  # A recognised gesture stays recognised while seen in this many of the last N. Default: 2.
+  debounce_release_k: 2
   # Minimum recognizer score for a frame to count. Default: 0.0.
   min_score: 0.0
   # Closest plausible operator distance, in metres. Default: 0.2.

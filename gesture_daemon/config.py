@@ -249,6 +249,9 @@ class ControlConfig(_Model):
 
     debounce_k: int = Field(4, ge=1, description="A gesture counts when seen in K ...")
     debounce_n: int = Field(6, ge=1, description="... of the last N classified frames.")
+    debounce_release_k: int = Field(
+        2, ge=1, description="A recognised gesture stays recognised while seen in this many of the last N."
+    )
     min_score: float = Field(0.0, description="Minimum recognizer score for a frame to count.")
     min_distance_m: float = Field(0.2, ge=0, description="Closest plausible operator distance, in metres.")
     max_distance_m: float = Field(4.0, gt=0, description="Farthest plausible operator distance, in metres.")
@@ -305,6 +308,10 @@ class ControlConfig(_Model):
     def _k_of_n(self) -> ControlConfig:
         if self.debounce_k > self.debounce_n:
             raise ValueError(f"debounce_k ({self.debounce_k}) must not exceed debounce_n ({self.debounce_n})")
+        if self.debounce_release_k > self.debounce_k:
+            raise ValueError(
+                f"debounce_release_k ({self.debounce_release_k}) must not exceed debounce_k ({self.debounce_k})"
+            )
         if self.min_distance_m >= self.max_distance_m:
             raise ValueError("min_distance_m must be below max_distance_m")
         return self

@@ -9,9 +9,11 @@ Theory of operation
 Every fresh classifier result enters a window of the last N results. A result *counts* for its
 gesture when the gesture is one of the five, ``score >= min_score`` and ``distance_m`` is known and
 within ``[min_distance_m, max_distance_m]`` (a detection without a distance is implausible: it does
-not count). A gesture is *stable* when it counts in at least K of the N results in the window. When
-several gestures reach K (possible only when K <= N/2) the current stable one is kept; otherwise the
-one with the most counts wins, ties going to the most recently seen.
+not count). A gesture becomes *stable* when it counts in at least K of the N results in the window,
+and stays stable while it counts in at least R of them (``release_k``, R <= K: hysteresis, so a hold
+survives the odd missed frame) and no other gesture reaches K. When several gestures reach K
+(possible only when K <= N/2) the current stable one is kept; otherwise the one with the most counts
+wins, ties going to the most recently seen.
 
 Each stable gesture is an *episode* with an ``onset_s`` (the time of the result that made it stable),
 a ``last_seen_s`` (the newest result that counted for it) and an ``episode`` number that grows by one
@@ -23,9 +25,9 @@ Transitions (``lost_after_s`` is ``watchdog.operator_lost_s``):
 | stable | input                                                     | next stable | change     |
 |--------|-----------------------------------------------------------|-------------|------------|
 | none   | a result makes gesture G count K of N                     | G           | recognized |
-| G      | a result keeps G at K or more                             | G           | (none)     |
-| G      | a result drops G below K and H reaches K                  | H           | released G, recognized H |
-| G      | a result drops G below K and nothing reaches K            | none        | released   |
+| G      | a result keeps G at R or more, no other gesture at K      | G           | (none)     |
+| G      | another gesture H reaches K (G below K)                   | H           | released G, recognized H |
+| G      | a result drops G below R and nothing reaches K            | none        | released   |
 | G      | ``now - last_seen_s >= lost_after_s`` (no sighting)        | none        | lost; window emptied |
 | any    | a result arrives ``lost_after_s`` or more after the previous one | (as above) | window emptied first |
 
@@ -93,6 +95,7 @@ class Debouncer:
         min_distance_m: float,
         max_distance_m: float,
         lost_after_s: float,
+        release_k: int | None = None,
     ) -> None:
         self._window: deque[_Entry] = deque(maxlen=n)
         self._stable: StableGesture | None = None
@@ -109,6 +112,7 @@ class Debouncer:
             min_distance_m=min_distance_m,
             max_distance_m=max_distance_m,
             lost_after_s=lost_after_s,
+            release_k=release_k,
         )
 
     def configure(
@@ -120,10 +124,18 @@ class Debouncer:
         min_distance_m: float,
         max_distance_m: float,
         lost_after_s: float,
+        release_k: int | None = None,
     ) -> None:
-        """Replace the thresholds (SIGHUP). The newest ``n`` results and the stable gesture are kept."""
+        """Replace the thresholds (SIGHUP). The newest ``n`` results and the stable gesture are kept.
+
+        ``release_k`` (default ``k``: no hysteresis) is how many of the N a stable gesture needs to stay.
+        """
         if not 1 <= k <= n:
             raise ValueError(f"need 1 <= k <= n, got k={k} n={n}")
+        release_k = k if release_k is None else release_k
+        if not 1 <= release_k <= k:
+            raise ValueError(f"need 1 <= release_k <= k, got release_k={release_k} k={k}")
+        self.release_k = release_k
         self.k = k
         self.n = n
         self.min_score = min_score
@@ -179,7 +191,8 @@ class Debouncer:
         qualified = [g for g, c in counts.items() if c >= self.k]
 
         current = self._stable
-        if current is not None and current.gesture in qualified:
+        others = [g for g in qualified if current is None or g != current.gesture]
+        if current is not None and counts.get(current.gesture, 0) >= self.release_k and not others:
             if counted == current.gesture:
                 self._stable = StableGesture(current.gesture, current.onset_s, now, current.episode)
             return changes

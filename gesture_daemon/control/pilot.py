@@ -158,6 +158,7 @@ class Pilot:
             min_distance_m=c.min_distance_m,
             max_distance_m=c.max_distance_m,
             lost_after_s=settings.watchdog.operator_lost_s,
+            release_k=c.debounce_release_k,
         )
         self._watchdog = Watchdog(settings.watchdog, c)
         self._flight = FlightMachine(c.takeoff_timeout_s)
@@ -373,6 +374,7 @@ class Pilot:
             min_distance_m=c.min_distance_m,
             max_distance_m=c.max_distance_m,
             lost_after_s=s.watchdog.operator_lost_s,
+            release_k=c.debounce_release_k,
         )
         self._watchdog.configure(s.watchdog, c)
         self._flight.takeoff_timeout_s = c.takeoff_timeout_s

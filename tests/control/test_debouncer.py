@@ -130,3 +130,41 @@ def test_configure_keeps_the_newest_results_and_rejects_bad_k() -> None:
     assert deb.stable is not None and deb.stable.gesture == "palm"
     with pytest.raises(ValueError):
         deb.configure(k=5, n=3, min_score=0.5, min_distance_m=0.2, max_distance_m=4.0, lost_after_s=0.2)
+
+
+def test_hysteresis_keeps_a_hold_through_missed_frames() -> None:
+    deb = Debouncer(
+        k=4, n=6, min_score=0.5, min_distance_m=0.2, max_distance_m=4.0, lost_after_s=0.2, release_k=2
+    )
+    seq = ["fist"] * 4 + ["fist", None, None, "fist", None, "fist", None, None, "fist"]
+    changes = play(deb, seq)
+    assert changes == [(round(3 * DT, 4), "recognized", "fist")]  # never released: one episode
+    # without hysteresis the same frames release and re-recognise the fist (a new episode, a new hold)
+    plain = play(make(), seq)
+    assert ("released" in {kind for _, kind, _ in plain}) and len(plain) > 1
+
+
+def test_hysteresis_releases_when_the_gesture_is_really_gone() -> None:
+    deb = Debouncer(
+        k=4, n=6, min_score=0.5, min_distance_m=0.2, max_distance_m=4.0, lost_after_s=1.0, release_k=2
+    )
+    changes = play(deb, ["go"] * 6 + [None] * 5)
+    assert changes[-1][1:] == ("released", "go")
+    assert changes[-1][0] == round(10 * DT, 4)  # on the fifth empty frame: 1 of 6 left
+
+
+def test_hysteresis_gives_way_to_another_gesture_reaching_k() -> None:
+    deb = Debouncer(
+        k=4, n=6, min_score=0.5, min_distance_m=0.2, max_distance_m=4.0, lost_after_s=1.0, release_k=2
+    )
+    changes = play(deb, ["palm"] * 6 + ["v_shape"] * 4)
+    assert [c[1:] for c in changes] == [
+        ("recognized", "palm"),
+        ("released", "palm"),
+        ("recognized", "v_shape"),
+    ]
+
+
+def test_release_k_above_k_is_refused() -> None:
+    with pytest.raises(ValueError):
+        Debouncer(k=3, n=6, min_score=0, min_distance_m=0.2, max_distance_m=4, lost_after_s=0.2, release_k=4)

@@ -87,6 +87,8 @@ async def _flight_with_signal(tmp_path: Path, scenario: dict[str, Any], phase: s
     seen: dict[str, Any] = {}
 
     async def during(sim: Simulator, daemon: Daemon) -> None:
+        while not daemon.pilot.ready:  # its signal handlers are in place before navdata arrives
+            await asyncio.sleep(0.05)
         await sim.wait_for(lambda s: s["phase"] == phase, 40)
         seen["phase_at_signal"] = sim.state()["phase"]
         os.kill(os.getpid(), signal.SIGTERM)
