@@ -80,18 +80,18 @@ vision:
   max_size_px: 0
   # Minimum recognizer score per gesture. Default: see below.
   score_thresholds:
-    fist: 0.3206
-    go: 0.2928
-    little_finger: 0.3727
-    palm: 0.3555
-    v_shape: 0.3608
+    fist: 0.57
+    go: 0.61
+    little_finger: 0.61
+    palm: 0.62
+    v_shape: 0.6
   # True hand height over detected box height, per gesture (fitted on synthetic frames). Default: see below.
   hand_per_box:
-    fist: 0.9168
-    go: 1.0091
-    little_finger: 0.9888
-    palm: 1.0406
-    v_shape: 1.0169
+    fist: 0.8946
+    go: 0.701
+    little_finger: 0.9858
+    palm: 1.0217
+    v_shape: 0.9703
   # Search around the last detection first, then the whole frame. Default: true.
   tracking: true
   # Tracking window margin on each side, in box sizes. Default: 0.75.

@@ -164,21 +164,21 @@ class VisionConfig(_Model):
     max_size_px: int = Field(0, ge=0, description="Largest hand box searched, in pixels (0 = frame size).")
     score_thresholds: dict[str, float] = Field(
         default_factory=lambda: {
-            "fist": 0.3206,
-            "palm": 0.3555,
-            "go": 0.2928,
-            "v_shape": 0.3608,
-            "little_finger": 0.3727,
+            "fist": 0.57,
+            "palm": 0.62,
+            "go": 0.61,
+            "v_shape": 0.6,
+            "little_finger": 0.61,
         },
         description="Minimum recognizer score per gesture.",
     )
     hand_per_box: dict[str, float] = Field(
         default_factory=lambda: {
-            "fist": 0.9168,
-            "palm": 1.0406,
-            "go": 1.0091,
-            "v_shape": 1.0169,
-            "little_finger": 0.9888,
+            "fist": 0.8946,
+            "palm": 1.0217,
+            "go": 0.701,
+            "v_shape": 0.9703,
+            "little_finger": 0.9858,
         },
         description="True hand height over detected box height, per gesture (fitted on synthetic frames).",
     )

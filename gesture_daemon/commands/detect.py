@@ -85,8 +85,7 @@ def run(args: argparse.Namespace) -> int:
         except OSError as err:
             raise UserInputError(f"--draw {draw_dir}: cannot create folder ({err.strerror})") from None
     for path, image in zip(paths, images):
-        recognizer.reset()
-        d = recognizer.recognize(image)
+        d = recognizer.recognize_full(image)  # a still image: every level, no tracking
         rec = detection_record(path, d)
         if args.json:
             print(json.dumps(rec))

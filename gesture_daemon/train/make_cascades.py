@@ -528,7 +528,10 @@ def tune_thresholds(frame_cands: Sequence[tuple[str, Any, list[Any]]], rounds: i
 def calibrate(
     cascades: Path, per_gesture: int, negatives: int, workers: int, fp_per_1000: float = 1.0
 ) -> dict[str, Any]:
-    """Fit ``vision.hand_per_box`` and choose ``vision.score_thresholds`` on calibration renders.
+    """Fit ``vision.hand_per_box`` and choose score thresholds on calibration renders.
+
+    ``score_thresholds_joint`` (what config.yaml ships) comes from :func:`tune_thresholds` on the
+    whole frames; ``score_thresholds`` is the older per-gesture rule below, kept for comparison.
 
     hand_per_box: per gesture, the median ratio of the true hand height (from the true distance)
     to the box height over correct detections, which makes the median distance error zero.

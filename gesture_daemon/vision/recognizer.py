@@ -294,15 +294,21 @@ def pyramid_factors(
 
 
 def split_levels(factors: Sequence[float], parts: int) -> list[list[float]]:
-    """Deal levels into ``parts`` slices of about equal cost (a level costs about 1 / f^2)."""
-    parts = max(1, min(parts, len(factors)))
-    slices: list[list[float]] = [[] for _ in range(parts)]
-    load = [0.0] * parts
-    for f in sorted(factors):
-        k = min(range(parts), key=lambda i: load[i])
-        slices[k].append(f)
-        load[k] += 1.0 / (f * f)
-    return [sorted(sl) for sl in slices]
+    """Cut the levels into ``parts`` runs of neighbouring scales of about equal cost (a level costs
+    about 1 / f^2). Runs stay contiguous so a hand's neighbouring scales, whose windows group into
+    one detection, are scanned in the same frame."""
+    ordered = sorted(factors)
+    parts = max(1, min(parts, len(ordered)))
+    cost = [1.0 / (f * f) for f in ordered]
+    total = sum(cost)
+    slices: list[list[float]] = [[]]
+    acc = 0.0
+    for f, c in zip(ordered, cost):
+        if slices[-1] and acc >= total * len(slices) / parts and len(slices) < parts:
+            slices.append([])
+        slices[-1].append(f)
+        acc += c
+    return slices
 
 
 class Recognizer:

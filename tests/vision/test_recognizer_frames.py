@@ -16,7 +16,7 @@ CASCADES = PROJECT_ROOT / "cascades"
 
 # Easy frames: well lit, clear background, near, at seeds outside make_cascades' training and
 # calibration ranges. The figures asserted are what the shipped cascades reach (see
-# cascades/README.md); fist is the weakest (often taken for palm).
+# cascades/README.md).
 EASY_SEEDS = tuple(range(101, 107))
 
 
@@ -42,15 +42,14 @@ def test_easy_near_frames_are_recognized() -> None:
             assert scene.box is not None
             if d is not None and d.gesture == gesture and box_matches(d.box, scene.box):
                 right[gesture] += 1
-    assert sum(right.values()) >= 22, right
-    assert min(right.values()) >= 2, right
-    assert sum(right[g] for g in ("palm", "go", "v_shape", "little_finger")) >= 20, right
+    assert sum(right.values()) >= 21, right
+    assert min(right.values()) >= 3, right
 
 
 def test_empty_clear_scenes_mostly_give_none() -> None:
     rec = _recognizer()
     nones = sum(rec.recognize_full(_scene("none", seed, 1.0).image) is None for seed in range(201, 211))
-    assert nones >= 7
+    assert nones >= 9
     # a flat frame never passes the variance gate
     assert rec.recognize_full(np.full((360, 640, 3), 128, np.uint8)) is None
 
@@ -81,14 +80,14 @@ def test_tracking_follows_the_hand_and_lets_go() -> None:
 
 def test_sliced_sweep_covers_every_level_once() -> None:
     rec = Recognizer(VisionConfig(cascades_dir=CASCADES, search_slices=3, tracking=False))
-    scene = _scene("fist", 102)
+    scene = _scene("palm", 101)
     seen = [rec.recognize(scene.image) for _ in range(3)]
-    assert any(d is not None and d.gesture == "fist" for d in seen)
+    assert any(d is not None and d.gesture == "palm" for d in seen)
     assert rec.full_searches == 3
 
 
 def test_when_two_cascades_fire_the_resolver_picks_one() -> None:
-    rec = _recognizer()
+    rec = Recognizer(VisionConfig(cascades_dir=CASCADES, score_thresholds=dict.fromkeys(GESTURES, 0.0)))
     # Find a real frame where two cascades fire on the same hand, from real detections.
     for gesture in GESTURES:
         for seed in EASY_SEEDS:
