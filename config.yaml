@@ -192,8 +192,8 @@ watchdog:
   ceiling_m: 2.5
   # No classifier result this long while flying: hover, in seconds. Default: 1.0.
   pipeline_stall_s: 1.0
-  # No gesture seen this long: stop motion (hover), in seconds. Default: 0.2.
-  operator_lost_s: 0.2
+  # No gesture seen this long: the operator is lost (the hold ends, motion needs a fresh gesture), in seconds. Motion itself stops sooner, `control.release_hover_s` after the last sighting. Default: 0.5.
+  operator_lost_s: 0.5
 
 # Signals.
 shutdown:

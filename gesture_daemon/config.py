@@ -336,7 +336,12 @@ class WatchdogConfig(_Model):
         1.0, gt=0, description="No classifier result this long while flying: hover, in seconds."
     )
     operator_lost_s: float = Field(
-        0.2, gt=0, description="No gesture seen this long: stop motion (hover), in seconds."
+        0.5,
+        gt=0,
+        description=(
+            "No gesture seen this long: the operator is lost (the hold ends, motion needs a fresh gesture), "
+            "in seconds. Motion itself stops sooner, `control.release_hover_s` after the last sighting."
+        ),
     )
 
     @model_validator(mode="after")

@@ -714,6 +714,7 @@ class Daemon:
                 break
             await asyncio.sleep(0.05)
         landed = self._latest_status is None or self._latest_status.landed
+        self._narrate_simulator(self._clock())  # the track ends with the drone as we leave it
         self.log.info("shutdown_finished", landed=landed, reason=self._stop_reason)
 
     async def _last_ditch_land(self) -> None:

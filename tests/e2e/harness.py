@@ -88,7 +88,7 @@ async def fly(
     await sim.start()
     samples: list[dict[str, Any]] = []
     try:
-        daemon = Daemon(
+        daemon = daemon_class(
             _with_sim_ports(settings, sim.ports), simulator=sim, recognizer_factory=recognizer_factory
         )
 
