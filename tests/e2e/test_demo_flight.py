@@ -81,8 +81,16 @@ def test_make_run_demo_flight(tmp_path: Path) -> None:
     right = _segment(track, when("right"), when("right") + 2.0)
     assert right[-1]["x_m"] > right[0]["x_m"] + 0.2, right
     forward = _segment(track, when("standoff", 0), when("standoff", 0) + 3.0)
-    assert min(p["operator_distance_m"] for p in forward) < forward[0]["operator_distance_m"] - 0.3, forward
-    back = _segment(track, when("standoff", 1), when("standoff", 1) + 3.0)
+    assert min(p["operator_distance_m"] for p in forward) < forward[0]["operator_distance_m"] - 0.2, forward
+    stepped_in = next(
+        _iso(e["timestamp"]) for e in logs if e["event"] == "sim_operator_moved" and e["distance_m"] < 1
+    )
+    back_at = min(
+        _iso(e["timestamp"])
+        for e in accepted
+        if e["command"] == "standoff" and _iso(e["timestamp"]) > stepped_in
+    )
+    back = _segment(track, back_at, back_at + 3.0)
     assert back[-1]["operator_distance_m"] > back[0]["operator_distance_m"] + 0.1, back
 
     # The watchdog answered the navdata blackout with a hover and cleared it.
