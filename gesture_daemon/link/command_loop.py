@@ -65,6 +65,16 @@ def _percentile(sorted_values: list[float], q: float) -> float:
     return sorted_values[idx]
 
 
+async def resolve_ipv4(host: str, port: int) -> str:
+    """The IPv4 address of ``host`` (a name or a literal); ``UserInputError`` if it cannot be resolved."""
+    loop = asyncio.get_running_loop()
+    try:
+        infos = await loop.getaddrinfo(host, port, family=socket.AF_INET, type=socket.SOCK_DGRAM)
+    except OSError as err:
+        raise UserInputError(f"cannot resolve drone host {host!r}: {err}") from None
+    return str(infos[0][4][0])
+
+
 class CommandLoop:
     """Send ``produce(now)`` to ``host:port`` every ``1/rate_hz`` seconds.
 
@@ -128,13 +138,7 @@ class CommandLoop:
         if self._transport is not None:
             return
         loop = asyncio.get_running_loop()
-        try:
-            infos = await loop.getaddrinfo(
-                self.host, self.port, family=socket.AF_INET, type=socket.SOCK_DGRAM
-            )
-        except OSError as err:
-            raise UserInputError(f"cannot resolve drone host {self.host!r}: {err}") from None
-        self._target = (str(infos[0][4][0]), self.port)
+        self._target = (await resolve_ipv4(self.host, self.port), self.port)
         local = self._local if self._local is not None else ("0.0.0.0", 0)
         try:
             transport, _ = await loop.create_datagram_endpoint(

@@ -45,6 +45,7 @@ from gesture_daemon.ardrone.config_session import ConfigSession
 from gesture_daemon.ardrone.navdata import Navdata, NavdataSequence, StateFlag, Tag, decode_navdata
 from gesture_daemon.config import DroneConfig
 from gesture_daemon.errors import DroneDataError, UserInputError
+from gesture_daemon.link.command_loop import resolve_ipv4
 from gesture_daemon.logs import get_logger
 
 TRIGGER = b"\x01\x00\x00\x00"
@@ -208,13 +209,7 @@ class NavdataLink:
         if self._transport is not None:
             return
         loop = asyncio.get_running_loop()
-        try:
-            infos = await loop.getaddrinfo(
-                self.host, self.port, family=socket.AF_INET, type=socket.SOCK_DGRAM
-            )
-        except OSError as err:
-            raise UserInputError(f"cannot resolve drone host {self.host!r}: {err}") from None
-        self._drone_ip = str(infos[0][4][0])
+        self._drone_ip = await resolve_ipv4(self.host, self.port)
         try:
             transport, _ = await loop.create_datagram_endpoint(
                 lambda: _NavProtocol(self), local_addr=self._local, family=socket.AF_INET
