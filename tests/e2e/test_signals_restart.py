@@ -104,12 +104,15 @@ async def test_sigterm_in_each_state_lands_before_exit(tmp_path: Path, phase: st
     if phase == "flying":
         steps.append({"at": 8.0, "gesture": "go", "hold": 6.0})
     if phase == "landing":
-        steps.append({"at": 8.0, "gesture": "fist", "hold": 2.0})
+        steps.append({"at": 8.0, "gesture": "fist", "hold": 3.0})
     if phase == "landed":
         steps = []
-    seen = await _flight_with_signal(tmp_path, {"end": 60, "steps": steps}, phase)
+    # The operator stands at 1.5 m, well inside the shipped cascades' reliable range, so that the
+    # test is about the signal and not about recognition at the edge of the range.
+    scenario = {"end": 60, "operator_distance_m": 1.5, "steps": steps}
+    seen = await _flight_with_signal(tmp_path, scenario, phase)
     flight = seen["flight"]
-    assert seen["phase_at_signal"] == phase
+    assert seen.get("phase_at_signal") == phase, f"no signal in {phase}: phases {flight.sim_phases()}"
     assert flight.exit_code == 0
     assert flight.samples[-1]["phase"] == "landed"
     assert flight.events("shutdown_started")
