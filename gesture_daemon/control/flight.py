@@ -24,9 +24,13 @@ exactly in TAKING_OFF and FLYING. LANDING is a latch: nothing but a landed repor
 | TAKING_OFF | ``takeoff_timeout_s`` passes, still landed (and not in TRANS_TAKEOFF) | LANDED | ``takeoff_failed`` |
 | TAKING_OFF | ``request_land``                               | LANDING    | |
 | FLYING     | ``request_land``                               | LANDING    | |
-| FLYING     | status: landed                                 | LANDED     | the drone came down by itself |
+| FLYING     | status: landed for ``LANDED_CONFIRM_S``         | LANDED     | the drone came down by itself |
 | LANDING    | status: landed                                 | LANDED     | |
 | any        | anything else                                  | (same)     | |
+
+FLYING leaves for LANDED only when every report for ``LANDED_CONFIRM_S`` says landed: LANDED
+clears the take-off bit, which tells a flying drone to land, so one corrupt or glitchy navdata
+packet must not do it. (Reports that say landed also make ``steady`` false: no motion meanwhile.)
 """
 
 from __future__ import annotations
@@ -40,6 +44,10 @@ from gesture_daemon.control.events import (
     DroneStatus,
     LogEvent,
 )
+
+
+LANDED_CONFIRM_S = 0.3
+"""How long a flying drone must report landed before the phase follows (several navdata packets)."""
 
 
 class FlightPhase(StrEnum):
@@ -71,6 +79,8 @@ class FlightMachine:
         """When the phase last became FLYING (motion needs a gesture started after this)."""
         self.airborne_since_s: float | None = None
         """When the drone last started reporting airborne."""
+        self.landed_since_s: float | None = None
+        """When the drone last started reporting landed (None while it reports airborne)."""
 
     @property
     def takeoff_bit(self) -> bool:
@@ -116,6 +126,10 @@ class FlightMachine:
             self.airborne_since_s = now
         elif not status.airborne:
             self.airborne_since_s = None
+        if not status.landed:
+            self.landed_since_s = None
+        elif self.landed_since_s is None:
+            self.landed_since_s = now
 
         phase = self.phase
         if phase is FlightPhase.UNKNOWN:
@@ -134,7 +148,8 @@ class FlightMachine:
             if is_steady(status):
                 logs += self._go(FlightPhase.FLYING, now, "takeoff_complete")
         elif phase is FlightPhase.FLYING:
-            if status.landed:
+            since = self.landed_since_s
+            if since is not None and now - since >= LANDED_CONFIRM_S - 1e-9:
                 logs += self._go(FlightPhase.LANDED, now, "drone_landed")
         elif phase is FlightPhase.LANDING and status.landed:
             logs += self._go(FlightPhase.LANDED, now, "landing_complete")

@@ -22,7 +22,7 @@ from gesture_daemon.control.events import (
     CTRL_TRANS_LANDING,
     CTRL_TRANS_TAKEOFF,
 )
-from gesture_daemon.control.flight import FlightMachine, FlightPhase
+from gesture_daemon.control.flight import LANDED_CONFIRM_S, FlightMachine, FlightPhase
 from gesture_daemon.control.pilot import ControlInputError
 from tests.control.timeline import RATE_HZ, Timeline, ToyDrone
 
@@ -529,6 +529,25 @@ def test_a_slow_takeoff_is_not_abandoned_while_the_drone_is_taking_off() -> None
     assert all(d.takeoff_bit for d in ds) and not tl.events("takeoff_failed")
 
 
+def test_one_glitchy_landed_report_in_flight_does_not_land_the_drone() -> None:
+    fm = FlightMachine(takeoff_timeout_s=5.0)
+    fm.on_status(DroneStatus(True, CTRL_HOVERING, 50.0, 1.0), 0.0)  # found flying
+    assert fm.phase is FlightPhase.FLYING and fm.takeoff_bit
+    hovering = DroneStatus(True, CTRL_HOVERING, 50.0, 1.0)
+    glitch = DroneStatus(False, CTRL_LANDED, 50.0, 0.0)
+    t = 0.0
+    for k in range(60):  # a glitch every tenth packet at 15 Hz, for 4 s
+        t = k / 15.0
+        fm.on_status(glitch if k % 10 == 5 else hovering, t)
+        assert fm.phase is FlightPhase.FLYING and fm.takeoff_bit, k
+    # two glitches in a row (0.07 s) still do not; a lasting landed report does
+    fm.on_status(glitch, t + 0.07)
+    fm.on_status(glitch, t + 0.14)
+    assert fm.phase is FlightPhase.FLYING
+    fm.on_status(glitch, t + 0.07 + LANDED_CONFIRM_S)
+    assert fm.phase is FlightPhase.LANDED and not fm.takeoff_bit
+
+
 def test_flight_machine_transitions_table() -> None:
     fm = FlightMachine(takeoff_timeout_s=5.0)
     landed = DroneStatus(False, CTRL_LANDED, 50.0, 0.0)
@@ -552,7 +571,9 @@ def test_flight_machine_transitions_table() -> None:
     assert fm.phase is FlightPhase.LANDED
     fm.on_status(hovering, 3.0)  # someone else flew it: mirror
     assert fm.phase is FlightPhase.FLYING and fm.takeoff_bit
-    fm.on_status(landed, 4.0)  # it came down by itself
+    fm.on_status(landed, 4.0)  # it came down by itself: confirmed by the reports that follow
+    assert fm.phase is FlightPhase.FLYING and not fm.steady
+    fm.on_status(landed, 4.0 + LANDED_CONFIRM_S)
     assert fm.phase is FlightPhase.LANDED and not fm.takeoff_bit
     events = [e.fields.get("reason") for e in fm.on_status(landed, 5.0)]
     assert events == []
