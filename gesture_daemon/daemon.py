@@ -269,6 +269,10 @@ class Daemon:
             ("control:control_yaw", f"{d.control_yaw_rad_s:f}", True),
             ("video:video_codec", str(_VIDEO_CODECS[d.video_codec]), True),
         ]
+        if self.navdata.demo and self.navdata.navdata_options is not None:
+            # APPLI-category: the link's own bootstrap sends it before the session exists, where
+            # the drone ignores it; inside the session, after CONFIG_IDS, it takes effect.
+            keys.append(("general:navdata_options", str(self.navdata.navdata_options), True))
         for key, value, scoped in keys:
             self.navdata.submit_config(key, value, scoped=scoped)
 

@@ -22,6 +22,7 @@ import yaml
 from gesture_daemon.ardrone.at import REF_BASE, REF_TAKEOFF_BIT
 from gesture_daemon.commands.run import _with_sim_ports
 from gesture_daemon.daemon import Daemon
+from gesture_daemon.link.navdata_link import DEMO_NAVDATA_OPTIONS
 from gesture_daemon.sim.scenario import parse_scenario
 from gesture_daemon.sim.simulator import SimPorts, Simulator
 
@@ -143,6 +144,9 @@ async def test_restart_with_drone_in_the_air_hovers_and_waits(tmp_path: Path) ->
         assert state["phase"] in ("hovering", "flying")
         assert state["last_ref"] == REF_BASE | REF_TAKEOFF_BIT  # keeps it airborne
         assert state["last_pcmd"][0] == 0  # hover
+        # navdata_options is APPLI-scoped: it reached the drone inside the daemon's session
+        assert sim.drone.config.get("general:navdata_options") == str(DEMO_NAVDATA_OPTIONS)
+        assert sim.drone.config.ids[2] == settings.drone.application_id
         assert not any(
             e["event"] == "sim_phase_changed" and e["new"] in ("landing", "landed") for e in new_events
         )
