@@ -45,7 +45,6 @@ from gesture_daemon.control.events import (
     LogEvent,
 )
 
-
 LANDED_CONFIRM_S = 0.3
 """How long a flying drone must report landed before the phase follows (several navdata packets)."""
 
