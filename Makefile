@@ -35,6 +35,7 @@ bench: $(STAMP)
 
 cascades: $(STAMP)
 	$(BIN)/python -m gesture_daemon.train.make_cascades --out cascades --hands $(HANDS)
+	$(BIN)/python -m gesture_daemon.train.verifier --cascades cascades --hands $(HANDS)
 
 # The systemd service: a venv in $(PREFIX)/opt/gesture-daemon/venv, the unit, the config (kept if changed).
 PREFIX ?= /

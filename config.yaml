@@ -78,13 +78,19 @@ vision:
   min_size_px: 24
   # Largest hand box searched, in pixels (0 = frame size). Default: 0.
   max_size_px: 0
-  # Minimum recognizer score per gesture. Default: see below.
+  # Minimum recognizer score per gesture (used only with `verifier` off). Default: see below.
   score_thresholds:
     fist: 0.57
     go: 0.61
     little_finger: 0.61
     palm: 0.62
     v_shape: 0.6
+  # Check every cascade window with the verifier network, which names the gesture. Default: true.
+  verifier: true
+  # The verifier network, relative to `cascades_dir`. Default: verifier.xml.
+  verifier_file: verifier.xml
+  # How much a window's gesture must beat `none` in the verifier (log-odds). Default: 3.5.
+  verifier_margin: 3.5
   # True hand height over detected box height, per gesture (fitted on synthetic frames). Default: see below.
   hand_per_box:
     fist: 0.8946

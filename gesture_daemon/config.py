@@ -170,7 +170,19 @@ class VisionConfig(_Model):
             "v_shape": 0.6,
             "little_finger": 0.61,
         },
-        description="Minimum recognizer score per gesture.",
+        description="Minimum recognizer score per gesture (used only with `verifier` off).",
+    )
+    verifier: bool = Field(
+        True, description="Check every cascade window with the verifier network, which names the gesture."
+    )
+    verifier_file: str = Field(
+        "verifier.xml", description="The verifier network, relative to `cascades_dir`."
+    )
+    verifier_margin: float = Field(
+        3.5,
+        ge=-20.0,
+        le=20.0,
+        description="How much a window's gesture must beat `none` in the verifier (log-odds).",
     )
     hand_per_box: dict[str, float] = Field(
         default_factory=lambda: {

@@ -1,8 +1,8 @@
 """The five-gesture recognizer: one frame in, at most one gesture out.
 
-Owns: loading the five cascades (stock ``cv2.CascadeClassifier``), scanning a frame with them,
-grouping raw windows into detections, the per-gesture score, resolving frames where several
-cascades fire, the tracking window around the last detection, and the distance of the winner.
+Owns: loading the five cascades (stock ``cv2.CascadeClassifier``) and the verifier, scanning a
+frame with them, grouping raw windows into detections, the per-gesture score, resolving frames
+where several cascades fire, the tracking window around the last detection, and the distance of the winner.
 Must not: know about the drone, the debouncer or the frame queue; it keeps no state except the
 last detection (for the tracking window) and is used by one worker at a time.
 
@@ -19,9 +19,12 @@ Theory of operation
    turned into a margin over the last stage's threshold, divided by the largest margin that stage
    can produce (from its leaf values), so 0 = barely passed and 1 = the strongest possible window;
    the member count enters as ``n / (n + 4)``. ``score = 0.5 * margin + 0.5 * support``, in [0, 1].
-4. Resolution: candidates below their gesture's ``score_thresholds`` are dropped; the highest score
-   wins (ties: more members, then the bigger box). Candidates of other gestures that overlap the
-   winner are the same hand seen by a wrong cascade and are discarded with it.
+4. Resolution, with the verifier (``vision.verifier``, the default): the frame's best candidates
+   (up to ``MAX_VERIFIED``, by score) go to ``vision.verifier.Verifier``, which names each window's
+   gesture (whichever cascade proposed it) and how much it beats ``none``; the best margin of at
+   least ``verifier_margin`` wins, and the detection's score is that margin mapped into (0, 1).
+   Without the verifier: candidates below their gesture's ``score_thresholds`` are dropped; the
+   highest score wins (ties: more members, then the bigger box).
 5. Speed: the recognizer builds the image pyramid itself, once per frame, and every cascade scans
    each level at its native window only (OpenCV would build five pyramids). Levels are
    ``scale_factor`` apart for boxes below ``near_box_px`` and ``near_scale_factor`` apart above
@@ -46,6 +49,7 @@ from gesture_daemon.config import GESTURES, VisionConfig
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.logs import get_logger
 from gesture_daemon.vision.distance import estimate_distance_m
+from gesture_daemon.vision.verifier import Verifier, VerifierLoadError
 
 Box = tuple[int, int, int, int]
 
@@ -60,6 +64,9 @@ TRACK_REFRESH_FRAMES = 8
 
 OVERLAP_IOU = 0.3
 """Boxes of two gestures overlapping this much are taken to be the same hand."""
+
+MAX_VERIFIED = 48
+"""At most this many of a frame's candidates (the best by cascade score) go to the verifier."""
 
 
 class CascadeLoadError(UserInputError):
@@ -279,6 +286,11 @@ def resolve(
     return max(eligible, key=lambda c: (c.score, c.neighbors, c.box[2] * c.box[3]))
 
 
+def margin_score(margin: float) -> float:
+    """A verifier margin as a score in (0, 1): 0.5 where the gesture and ``none`` tie."""
+    return 1.0 / (1.0 + math.exp(-2.0 * margin))
+
+
 def pyramid_factors(
     window_px: int, lo_px: int, hi_px: int, step: float, near_px: int = 0, near_step: float = 0.0
 ) -> list[float]:
@@ -320,6 +332,15 @@ class Recognizer:
         if config.opencv_threads > 0:
             cv2.setNumThreads(config.opencv_threads)
         self._cascades = load_cascades(config, base_dir)
+        self.verifier: Verifier | None = None
+        if config.verifier:
+            path = cascades_folder(config, base_dir) / config.verifier_file
+            try:
+                self.verifier = Verifier(path)
+            except VerifierLoadError as err:
+                raise CascadeLoadError(
+                    f"vision.verifier_file: {err} (or set vision.verifier: false)"
+                ) from None
         windows = {c.info.window for c in self._cascades}
         self._window = max(windows, key=lambda wh: wh[0] * wh[1])
         self._last: Detection | None = None
@@ -420,7 +441,7 @@ class Recognizer:
         """The whole frame in one go (all levels), without tracking: the evaluator's view."""
         grey = prepare_frame(frame, self.config.contrast_stretch)
         h, w = grey.shape[:2]
-        winner = resolve(self._scan_levels(grey, self.full_factors(w, h)), self.config.score_thresholds)
+        winner = self.decide(grey, self._scan_levels(grey, self.full_factors(w, h)))
         return None if winner is None else self._detection(winner, w, h)
 
     def recognize(self, frame: np.ndarray) -> Detection | None:
@@ -433,12 +454,11 @@ class Recognizer:
         """
         grey = prepare_frame(frame, self.config.contrast_stretch)
         h, w = grey.shape[:2]
-        thresholds = self.config.score_thresholds
         winner: Candidate | None = None
         tracked: list[Candidate] = []
         if self.config.tracking and self._last is not None:
             tracked = self._track(grey, self._last.box)
-            winner = resolve(tracked, thresholds)
+            winner = self.decide(grey, tracked)
             if winner is not None:
                 self.track_hits += 1
                 self._tracked_frames += 1
@@ -450,7 +470,7 @@ class Recognizer:
             slices = split_levels(self.full_factors(w, h), self.config.search_slices)
             part = slices[self._slice % len(slices)]
             self._slice = (self._slice + 1) % len(slices)
-            winner = resolve([*tracked, *self._scan_levels(grey, part)], thresholds)
+            winner = self.decide(grey, [*tracked, *self._scan_levels(grey, part)])
         if winner is None:
             self._tracked_frames = 0
         detection = None if winner is None else self._detection(winner, w, h)
@@ -478,8 +498,25 @@ class Recognizer:
             if len(found):
                 rects[c.gesture].append(np.asarray(found, dtype=np.int64).reshape(-1, 4))
                 weights[c.gesture].append(np.asarray(lw, dtype=np.float64).reshape(-1))
-        winner = resolve(self._group(rects, weights, (0, 0)), self.config.score_thresholds)
+        winner = self.decide(grey, self._group(rects, weights, (0, 0)))
         return None if winner is None else self._detection(winner, w, h)
+
+    def decide(self, grey: np.ndarray, candidates: Sequence[Candidate]) -> Candidate | None:
+        """The frame's winner among its candidates: by the verifier when there is one (the best
+        margin over ``verifier_margin``; the gesture is the verifier's), else by cascade score
+        over ``score_thresholds`` (:func:`resolve`)."""
+        if self.verifier is None:
+            return resolve(candidates, self.config.score_thresholds)
+        top = sorted(candidates, key=lambda c: c.score, reverse=True)[:MAX_VERIFIED]
+        verdicts = self.verifier.judge(grey, [(c.box, c.gesture, c.score, c.neighbors) for c in top])
+        best: tuple[Candidate, float, str] | None = None
+        for c, v in zip(top, verdicts, strict=True):
+            if v.margin >= self.config.verifier_margin and (best is None or v.margin > best[1]):
+                best = (c, v.margin, v.gesture)
+        if best is None:
+            return None
+        c, margin, gesture = best
+        return Candidate(gesture, c.box, c.level_weight, c.neighbors, margin_score(margin))
 
     def _track(self, grey: np.ndarray, box: Box) -> list[Candidate]:
         x, y, bw, bh = box

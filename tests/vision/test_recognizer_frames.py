@@ -87,7 +87,9 @@ def test_sliced_sweep_covers_every_level_once() -> None:
 
 
 def test_when_two_cascades_fire_the_resolver_picks_one() -> None:
-    rec = Recognizer(VisionConfig(cascades_dir=CASCADES, score_thresholds=dict.fromkeys(GESTURES, 0.0)))
+    rec = Recognizer(
+        VisionConfig(cascades_dir=CASCADES, score_thresholds=dict.fromkeys(GESTURES, 0.0), verifier=False)
+    )
     # Find a real frame where two cascades fire on the same hand, from real detections.
     for gesture in GESTURES:
         for seed in EASY_SEEDS:

@@ -96,7 +96,7 @@ def test_resolve_breaks_ties_by_members_then_size() -> None:
 
 
 def test_recognizer_with_real_cascades_returns_none_on_a_flat_frame() -> None:
-    cfg = VisionConfig(cascades_dir=FACE.parent, cascades={g: FACE.name for g in GESTURES})
+    cfg = VisionConfig(cascades_dir=FACE.parent, cascades={g: FACE.name for g in GESTURES}, verifier=False)
     r = Recognizer(cfg)
     assert r.recognize(np.full((360, 640, 3), 128, np.uint8)) is None
     assert r.recognize_naive(np.full((360, 640), 90, np.uint8)) is None
