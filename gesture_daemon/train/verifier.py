@@ -27,6 +27,7 @@ import json
 import multiprocessing
 import sys
 import time
+import zlib
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -145,7 +146,7 @@ def _real_job(job: tuple[str, str, list[tuple[str, Box, int, int]]]) -> tuple[np
     for label, box, w, h in boxes:
         cls = "go" if transform and label == "one_finger" else REAL_CLASSES.get(label, "none")
         truths.append((cls, transform_box(box, w, h, transform) if transform else box))
-    rng = np.random.default_rng(abs(hash((path, transform))) % (2**32))
+    rng = np.random.default_rng(zlib.crc32(f"{Path(path).name}|{transform}".encode()))
     feats, labels = label_windows(prepare_frame(image), _REC.candidates(image), truths, rng)
     return _stack(feats, labels)
 
