@@ -277,7 +277,12 @@ def choose_margin(outcomes: Sequence[tuple[str, float, bool]], fp_per_1000: floa
     right) - (share of gesture-free frames with a false gesture), each frame resolved as the
     recognizer does. Also reported: the lowest margin that keeps the false positives within
     ``fp_per_1000`` per 1,000 gesture-free frames (the target), and what it leaves."""
-    best = max(MARGIN_GRID, key=lambda m: (lambda a, f: a - f)(*_rates(outcomes, m)[:2]))
+
+    def gain(margin: float) -> float:
+        acc, fp, _, _ = _rates(outcomes, margin)
+        return acc - fp
+
+    best = max(MARGIN_GRID, key=gain)
     acc, fp, n_gest, n_free = _rates(outcomes, best)
     budget = next((m for m in MARGIN_GRID if _rates(outcomes, m)[1] * 1000.0 <= fp_per_1000), MARGIN_GRID[-1])
     b_acc, b_fp, _, _ = _rates(outcomes, budget)
