@@ -188,11 +188,18 @@ def hard_negative_jobs(count: int) -> list[tuple[str, int, int]]:
 
 
 def collect(
-    cascades: Path, hands: Path | None, per_gesture: int, negatives: int, hard: int, workers: int
+    cascades: Path,
+    hands: Path | None,
+    per_gesture: int,
+    negatives: int,
+    hard: int,
+    workers: int,
+    extra: dict[str, int] | None = None,
 ) -> tuple[np.ndarray, np.ndarray, dict[str, Any]]:
     """Every labelled window of the training frames, and counts of where they came from: the
     synthetic gesture and gesture-free frames, the real photographs, ``hard`` frames of other hand
-    poses, then ``EXTRA_FRAMES``."""
+    poses, then ``extra`` (default ``EXTRA_FRAMES``) frames of some gestures."""
+    extra = EXTRA_FRAMES if extra is None else extra
     synth = [(g, k, i) for k, g in enumerate(GESTURES) for i in range(per_gesture)]
     synth += [("other" if i % 10 < 7 else "none", 9, i) for i in range(negatives)]
     real = real_jobs(hands) if hands is not None and (hands / "annotations.csv").is_file() else []
@@ -200,14 +207,14 @@ def collect(
         parts = list(pool.imap(_synth_job, synth, chunksize=4))
         parts += list(pool.imap(_real_job, real, chunksize=4))
         parts += list(pool.imap(_synth_job, hard_negative_jobs(hard), chunksize=4))
-        parts += list(pool.imap(_synth_job, extra_jobs(per_gesture, EXTRA_FRAMES), chunksize=4))
+        parts += list(pool.imap(_synth_job, extra_jobs(per_gesture, extra), chunksize=4))
     x = np.vstack([p[0] for p in parts])
     y = np.concatenate([p[1] for p in parts])
     info = {
         "synthetic_frames": len(synth),
         "real_images": len(real),
         "hard_negative_frames": hard,
-        "extra_frames": EXTRA_FRAMES,
+        "extra_frames": extra,
         "windows": {c: int((y == i).sum()) for i, c in enumerate(CLASSES)},
     }
     return x, y, info

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from gesture_daemon.config import GESTURES, VisionConfig
-from gesture_daemon.train.verifier import JITTER, choose_margin, label_windows, train_network
+from gesture_daemon.train.verifier import JITTER, choose_margin, collect, label_windows, train_network
 from gesture_daemon.vision.recognizer import PROJECT_ROOT, Candidate, CascadeLoadError, Recognizer
 from gesture_daemon.vision.verifier import (
     CLASSES,
@@ -176,4 +176,20 @@ def test_the_shipped_margin_balances_right_gesture_frames_against_false_positive
     out = choose_margin([*free, *gest], fp_per_1000=1.0)
     assert out["verifier_margin"] <= 2.0 and out["calibration_accuracy"] == 1.0
     assert out["calibration_false_positives_per_1000"] > 100
-    assert out["budget_margin"] == 3.0 and out["budget_accuracy"] == 0.0  # one free frame in 1,000 is the budget
+    assert (
+        out["budget_margin"] == 3.0 and out["budget_accuracy"] == 0.0
+    )  # one free frame in 1,000 is the budget
+
+
+def test_collect_labels_real_proposals_of_the_shipped_cascades(tmp_path: Path) -> None:
+    # a miniature of make cascades' verifier step: render, propose, label, train, save, load
+    x, y, info = collect(CASCADES, None, per_gesture=2, negatives=2, hard=1, workers=1, extra={"go": 1})
+    assert info["synthetic_frames"] == 12 and info["real_images"] == 0 and info["extra_frames"] == {"go": 1}
+    assert x.shape == (len(y), FEATURES)
+    labels = set(np.unique(y).tolist())
+    assert CLASSES.index("none") in labels
+    assert len(labels - {CLASSES.index("none")}) >= 3  # the hands were proposed and labelled
+    assert sum(info["windows"].values()) == len(y)
+    net = train_network(x, y, seed=1, hidden=8, epochs=3)
+    net.save(tmp_path / "verifier.xml")
+    assert Verifier(tmp_path / "verifier.xml").outputs(x[:3]).shape == (3, len(CLASSES))
