@@ -63,6 +63,7 @@ from gesture_daemon.link.h264 import DecodedFrame, H264Decoder
 from gesture_daemon.link.navdata_link import NavdataLink
 from gesture_daemon.link.video_link import VideoLink
 from gesture_daemon.logs import get_logger
+from gesture_daemon.runmarker import own_marker_path, run_marker
 from gesture_daemon.sdnotify import Notifier, WatchdogPinger
 from gesture_daemon.vision.pipeline import Classified, ClassifierPool, FrameQueue
 from gesture_daemon.vision.recognizer import Recognizer
@@ -649,22 +650,28 @@ class Daemon:
             workers=self.settings.vision.workers,
             worker_kind=self.settings.vision.worker_kind,
         )
-        try:
-            async with asyncio.TaskGroup() as core:
-                core.create_task(self.navdata.run(), name="navdata")
-                core.create_task(self.command_loop.run(), name="command_loop")
-                core.create_task(self._supervise(), name="supervisor")
-        except* _Stop:
-            pass
-        except* Exception as group:
-            for err in group.exceptions:
-                self.log.error("task_crashed", group="core", error=repr(err))
-            self._exit_code = 1
-            await self._last_ditch_land()
-        finally:
-            self._remove_signals()
-            self.navdata.close()
-            self.command_loop.close()
+        drone = self.settings.drone
+        with run_marker(drone.host, drone.at_port) as marker:
+            if marker is None:
+                self.log.warning("run_marker_unwritable", path=str(own_marker_path()))
+            else:
+                self.log.debug("run_marker_written", path=str(marker))
+            try:
+                async with asyncio.TaskGroup() as core:
+                    core.create_task(self.navdata.run(), name="navdata")
+                    core.create_task(self.command_loop.run(), name="command_loop")
+                    core.create_task(self._supervise(), name="supervisor")
+            except* _Stop:
+                pass
+            except* Exception as group:
+                for err in group.exceptions:
+                    self.log.error("task_crashed", group="core", error=repr(err))
+                self._exit_code = 1
+                await self._last_ditch_land()
+            finally:
+                self._remove_signals()
+                self.navdata.close()
+                self.command_loop.close()
         self.summary.ended_s = self._clock()
         self.summary.exit_code = self._exit_code
         self.summary.reason = self._stop_reason

@@ -3,7 +3,8 @@
 Owns: the operator commands (status, takeoff, land, hover, emergency, reset, ftrim, magneto-calib,
 led, config), what each one sends every tick, what navdata must show for it to count as confirmed,
 and the exit codes: 0 confirmed, 1 not confirmed (with a message saying what was seen), 2 bad
-arguments or an unreachable drone (no navdata within the timeout). Every command runs the real
+arguments or an unreachable drone (no navdata within the timeout), 3 refused because a live
+gesture-daemon flies that drone (``runmarker``; ``--force`` overrides, and ``land`` only warns). Every command runs the real
 30 Hz ``CommandLoop`` with a ``NavdataLink``. Must not: hold protocol logic (``ardrone/``) or
 transport logic (``link/``).
 
@@ -46,12 +47,14 @@ from gesture_daemon.errors import UserInputError
 from gesture_daemon.link.command_loop import CommandLoop
 from gesture_daemon.link.navdata_link import NavdataLink
 from gesture_daemon.logs import get_logger
+from gesture_daemon.runmarker import live_markers
 
 log = get_logger("commands.ctl")
 
 EXIT_OK = 0
 EXIT_NOT_CONFIRMED = 1
 EXIT_UNREACHABLE = 2
+EXIT_DAEMON_RUNNING = 3
 
 LED_ANIMATIONS: tuple[str, ...] = (
     "blinkGreenRed",
@@ -522,6 +525,9 @@ def register(sub: Any) -> None:
     common.add_argument("--navdata-port", type=int, metavar="P", help="navdata UDP port (5554)")
     common.add_argument("--timeout", type=float, metavar="S", help="seconds to wait for confirmation")
     common.add_argument(
+        "--force", action="store_true", help="command the drone even while a gesture-daemon flies it"
+    )
+    common.add_argument(
         "--log-level",
         default="error",
         choices=["debug", "info", "warning", "error"],
@@ -588,6 +594,22 @@ def run(args: argparse.Namespace) -> int:
     elif args.ctl_command == "config":
         _check_config_request(args)
     drone = _drone_config(args)
+    busy = [m for m in live_markers() if m.flies(drone.host, drone.at_port)]
+    if busy:
+        who = f"pid {busy[0].pid}" if busy[0].pid is not None else f"see {busy[0].path}"
+        if args.ctl_command == "land":
+            print(
+                f"gesture-daemon ctl land: a gesture-daemon ({who}) is flying this drone; landing anyway",
+                file=sys.stderr,
+            )
+        elif not args.force:
+            print(
+                f"gesture-daemon ctl {args.ctl_command}: a gesture-daemon ({who}) is flying {drone.host}; "
+                "ctl would take its navdata away. Stop it first (systemctl stop gesture-daemon), "
+                "or pass --force",
+                file=sys.stderr,
+            )
+            return EXIT_DAEMON_RUNNING
     with logs_to_stderr(args.log_level):
         outcome = asyncio.run(_run(args, drone))
     if outcome.message:

@@ -9,6 +9,9 @@ from __future__ import annotations
 import asyncio
 import itertools
 import json
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 from link.fakedrone import FakeDrone
@@ -230,3 +233,39 @@ def test_led_animation_names_and_ids() -> None:
     assert len(LED_ANIMATIONS) == 21
     with pytest.raises(UserInputError):
         led_animation("21")
+
+
+def _marker(run_dir: Path, pid: int, host: str, port: int) -> None:
+    (run_dir / "daemon.json").write_text(json.dumps({"pid": pid, "host": host, "at_port": port}))
+
+
+async def test_ctl_refuses_while_a_live_daemon_flies_that_drone(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    monkeypatch.setenv("GESTURE_DAEMON_RUN_DIR", str(tmp_path))
+    sleeper = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    try:
+        async with FakeDrone() as drone:
+            _marker(tmp_path, sleeper.pid, "127.0.0.1", drone.at_port)
+            assert await ctl(drone, "status", "--count", "2") == 3
+            err = capsys.readouterr().err
+            assert f"pid {sleeper.pid}" in err and "--force" in err
+            _no_traceback(err)
+            assert drone.at_log == []  # nothing reached the drone: its navdata stays with the daemon
+            # --force overrides; land, the panic button, only warns
+            assert await ctl(drone, "status", "--count", "2", "--force") == 0
+            assert await ctl(drone, "land") == 0
+            assert "landing anyway" in capsys.readouterr().err
+            # a daemon flying another drone (another port) is no reason to refuse
+            _marker(tmp_path, sleeper.pid, "127.0.0.1", drone.at_port + 1)
+            assert await ctl(drone, "status", "--count", "1") == 0
+        # once the daemon has gone, its marker is stale and ignored
+        sleeper.kill()
+        sleeper.wait()
+        async with FakeDrone() as drone:
+            _marker(tmp_path, sleeper.pid, "127.0.0.1", drone.at_port)
+            assert await ctl(drone, "status", "--count", "1") == 0
+    finally:
+        if sleeper.poll() is None:
+            sleeper.kill()
+            sleeper.wait()

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import asyncio
+import json
 import os
 import signal
 from pathlib import Path
 from typing import Any
 
+import pytest
 import yaml
 
 from gesture_daemon.daemon import Daemon
@@ -18,7 +20,11 @@ from .harness import ROOT, fly
 TAKEOFF = [{"at": 0.5, "gesture": "palm", "hold": 1.8}]
 
 
-async def test_sighup_reloads_a_good_file_and_rejects_a_bad_one(tmp_path: Path) -> None:
+async def test_sighup_reloads_a_good_file_and_rejects_a_bad_one(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("GESTURE_DAEMON_RUN_DIR", str(tmp_path / "run"))
+    marker = tmp_path / "run" / "daemon.json"
     cfg = tmp_path / "config.yaml"
     base = {"vision": {"cascades_dir": str(ROOT / "cascades")}, "pictures": {"dir": str(tmp_path)}}
     cfg.write_text(yaml.safe_dump(base))
@@ -37,6 +43,8 @@ async def test_sighup_reloads_a_good_file_and_rejects_a_bad_one(tmp_path: Path) 
         await asyncio.sleep(0.5)
         seen["after_bad"] = daemon.pilot.settings.control.cooldown_s
         seen["link_up"] = daemon.navdata.link_up
+        seen["marker"] = json.loads(marker.read_text())
+        seen["sim_at_port"] = sim.ports.at
         os.kill(os.getpid(), signal.SIGTERM)
 
     flight = await fly(tmp_path, {"end": 60, "steps": []}, during=during)
@@ -44,6 +52,9 @@ async def test_sighup_reloads_a_good_file_and_rejects_a_bad_one(tmp_path: Path) 
     assert seen["after_good"] == 4.5
     assert seen["after_bad"] == 4.5  # the bad file changed nothing
     assert seen["link_up"] is True
+    # while it ran, its marker told ctl which drone it flies; it is gone after a clean exit
+    assert seen["marker"]["pid"] == os.getpid() and seen["marker"]["at_port"] == seen["sim_at_port"]
+    assert not marker.exists()
     rejected = flight.events("config_reload_rejected")
     assert len(rejected) == 1
     assert any("control.cooldown_s" in p for p in rejected[0]["problems"])
