@@ -21,6 +21,8 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 from gesture_daemon.commands.run import _with_sim_ports
 from gesture_daemon.config import parse_settings
 from gesture_daemon.daemon import Daemon
@@ -41,11 +43,16 @@ def _scenario() -> dict[str, Any]:
     return {"end": 42, "steps": steps}
 
 
-async def _run(kind: str, workers: int) -> dict[str, Any]:
+async def _run(kind: str, workers: int, vision: dict[str, Any]) -> dict[str, Any]:
     with tempfile.TemporaryDirectory() as tmp:
         settings = parse_settings(
             {
-                "vision": {"cascades_dir": str(ROOT / "cascades"), "worker_kind": kind, "workers": workers},
+                "vision": {
+                    "cascades_dir": str(ROOT / "cascades"),
+                    "worker_kind": kind,
+                    "workers": workers,
+                    **vision,
+                },
                 "pictures": {"dir": tmp},
             }
         )
@@ -92,14 +99,25 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--kinds", default="thread,process")
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument(
+        "--vision",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a vision.* key (YAML value)",
+    )
     args = parser.parse_args()
     base = parse_settings({})
     window_ms = 1000 * base.control.debounce_k / 30.0
     print(
         f"debounce window {base.control.debounce_k}/{base.control.debounce_n} at 30 frames/s = {window_ms:.0f} ms"
     )
+    vision: dict[str, Any] = {}
+    for item in args.vision:
+        key, _, value = item.partition("=")
+        vision[key] = yaml.safe_load(value)
     for kind in args.kinds.split(","):
-        result = asyncio.run(_run(kind, args.workers))
+        result = asyncio.run(_run(kind, args.workers, vision))
         print(result)
     return 0
 
