@@ -62,9 +62,6 @@ SUPPORT_HALF = 4.0
 TRACK_REFRESH_FRAMES = 8
 """While tracking, every this many frames one slice of the whole frame is swept as well."""
 
-OVERLAP_IOU = 0.3
-"""Boxes of two gestures overlapping this much are taken to be the same hand."""
-
 MAX_VERIFIED = 48
 """At most this many of a frame's candidates (the best by cascade score) go to the verifier."""
 
@@ -470,7 +467,10 @@ class Recognizer:
             slices = split_levels(self.full_factors(w, h), self.config.search_slices)
             part = slices[self._slice % len(slices)]
             self._slice = (self._slice + 1) % len(slices)
-            winner = self.decide(grey, [*tracked, *self._scan_levels(grey, part)])
+            # the tracked candidates were decided above: decide the slice alone, keep the better
+            swept = self.decide(grey, self._scan_levels(grey, part))
+            if swept is not None and (winner is None or swept.score > winner.score):
+                winner = swept
         if winner is None:
             self._tracked_frames = 0
         detection = None if winner is None else self._detection(winner, w, h)
