@@ -5,7 +5,7 @@ Usage: ``python -m gesture_daemon.train.verifier --cascades cascades [--hands DI
 
 Owns: collecting candidate windows (every cascade, whole frames, no thresholds) on training frames,
 labelling them against the truth, describing them (``vision.verifier.describe``), training the
-OpenCV ``ANN_MLP``, and choosing ``vision.verifier_margin`` on separate calibration frames.
+perceptron (numpy, Adam; ``train_network``), and choosing ``vision.verifier_margin`` on separate calibration frames.
 Must not: touch the evaluation seeds (``gesture-daemon synth`` datasets, the held-out sessions of
 hands-real), or write anything but ``<cascades>/verifier.xml`` and files in the work folder.
 
