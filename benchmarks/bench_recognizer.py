@@ -36,7 +36,7 @@ import numpy as np
 
 from gesture_daemon.config import GESTURES, VisionConfig
 from gesture_daemon.synth.live import OperatorCamera
-from gesture_daemon.vision.recognizer import Detection, Recognizer
+from gesture_daemon.vision.cascades.recognizer import Detection, Recognizer
 
 SEGMENT = 20  # frames per segment
 

@@ -153,6 +153,10 @@ class CameraConfig(_Model):
 class VisionConfig(_Model):
     """The five-gesture recognizer."""
 
+    backend: Literal["landmarks", "cascades"] = Field(
+        "cascades",
+        description="Recognizer backend: `landmarks` (MediaPipe hand models on LiteRT) or `cascades` (the paper's).",
+    )
     cascades_dir: Path = Field(Path("cascades"), description="Folder holding the cascade XML files.")
     cascades: dict[str, str] = Field(
         default_factory=lambda: {g: f"{g}.xml" for g in GESTURES},

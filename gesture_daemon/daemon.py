@@ -65,8 +65,8 @@ from gesture_daemon.link.video_link import VideoLink
 from gesture_daemon.logs import get_logger
 from gesture_daemon.runmarker import own_marker_path, run_marker
 from gesture_daemon.sdnotify import Notifier, WatchdogPinger
+from gesture_daemon.vision.backends import make_recognizer
 from gesture_daemon.vision.pipeline import Classified, ClassifierPool, FrameQueue
-from gesture_daemon.vision.recognizer import Recognizer
 
 HEALTH_STALE_S = 3.0
 """A task whose heartbeat is older than this is wedged: the keep-alive and sd_notify stop."""
@@ -248,7 +248,7 @@ class Daemon:
     @staticmethod
     def _default_recognizer_factory(settings: Settings) -> Callable[[], Any]:
         # a partial of a class and a pydantic model pickles, so process workers can use it too
-        return functools.partial(Recognizer, settings.vision)
+        return functools.partial(make_recognizer, settings.vision)
 
     def _pictures_dir(self) -> Path:
         folder = self.settings.pictures.dir

@@ -1,7 +1,7 @@
 """``gesture-daemon detect IMAGE... [--json] [--draw DIR] [--config FILE]``.
 
 Owns: running the recognizer on image files and printing (or drawing) what it saw. Must not: hold
-recognition logic (``vision.recognizer``) or touch the drone.
+recognition logic (``vision.cascades`` and ``vision.landmarks``) or touch the drone.
 """
 
 from __future__ import annotations
@@ -18,7 +18,8 @@ import numpy as np
 
 from gesture_daemon.config import Settings, load_settings
 from gesture_daemon.errors import UserInputError
-from gesture_daemon.vision.recognizer import Detection, Recognizer
+from gesture_daemon.vision.backends import BACKENDS, make_recognizer
+from gesture_daemon.vision.detection import Detection
 
 
 def register(sub: Any) -> None:
@@ -27,6 +28,12 @@ def register(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object per image")
     p.add_argument("--draw", metavar="DIR", help="write annotated copies of the images into DIR")
     p.add_argument("--config", metavar="FILE", help="config file (default: built-in settings)")
+    p.add_argument(
+        "--backend",
+        choices=BACKENDS,
+        default=None,
+        help="recognizer backend (default: vision.backend of the config)",
+    )
     p.set_defaults(func=run)
 
 
@@ -77,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
     settings, base = settings_and_base(args.config)
     paths = [Path(p) for p in args.images]
     images = [read_image(p) for p in paths]  # every file checked before any output
-    recognizer = Recognizer(settings.vision, base)
+    recognizer = make_recognizer(settings.vision, base, args.backend)
     draw_dir = Path(args.draw) if args.draw else None
     if draw_dir is not None:
         try:

@@ -16,7 +16,7 @@ from gesture_daemon.commands.detect import settings_and_base
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.train.evaluate import evaluate, load_dataset
 from gesture_daemon.train.report import summary_text, write_report
-from gesture_daemon.vision.recognizer import Recognizer
+from gesture_daemon.vision.backends import BACKENDS, make_recognizer
 
 
 def register(sub: Any) -> None:
@@ -40,6 +40,12 @@ def register(sub: Any) -> None:
         "three_fingers=none,four_fingers=none)",
     )
     p.add_argument("--config", metavar="FILE", help="config file (default: built-in settings)")
+    p.add_argument(
+        "--backend",
+        choices=BACKENDS,
+        default=None,
+        help="recognizer backend (default: vision.backend of the config)",
+    )
     p.set_defaults(func=run)
 
 
@@ -47,12 +53,14 @@ def run(args: argparse.Namespace) -> int:
     settings, base = settings_and_base(args.config)
     data = Path(args.data)
     samples = load_dataset(data, args.labels)
-    recognizer = Recognizer(settings.vision, base)
+    backend = args.backend or settings.vision.backend
+    recognizer = make_recognizer(settings.vision, base, backend)
     result = evaluate(recognizer, samples, dataset=str(data))
-    result.cascades = {
-        g: {"stages": i.stages, "weak_classifiers": i.weak_classifiers}
-        for g, i in recognizer.cascade_infos.items()
-    }
+    infos = getattr(recognizer, "cascade_infos", None)
+    if infos is not None:
+        result.cascades = {
+            g: {"stages": i.stages, "weak_classifiers": i.weak_classifiers} for g, i in infos.items()
+        }
     out = result.to_json()
     print(summary_text(out))
     if args.json:

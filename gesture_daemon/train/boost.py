@@ -30,7 +30,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from gesture_daemon.train.features import FeaturePool, SampleIntegrals
-from gesture_daemon.vision.cascade import THRESHOLD_EPS, TreeNode, WeakClassifier
+from gesture_daemon.vision.cascades.model import THRESHOLD_EPS, TreeNode, WeakClassifier
 
 __all__ = [
     "NBINS",

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from gesture_daemon.vision.cascade import VARIANCE_GATE, HaarFeature, HaarRect, window_integrals
+from gesture_daemon.vision.cascades.model import VARIANCE_GATE, HaarFeature, HaarRect, window_integrals
 
 __all__ = ["FeatureMode", "FeaturePool", "SampleIntegrals", "enumerate_features", "sample_integrals"]
 

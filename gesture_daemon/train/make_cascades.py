@@ -16,7 +16,7 @@ Data (see cascades/README.md for the figures):
   which hand it is). little_finger has no photographs: synthetic only.
 - The sessions in ``HOLDOUT_SESSIONS`` are never used for training: they are the real validation.
 - Every photograph and render is first contrast-stretched exactly as the recognizer stretches
-  frames (``vision.recognizer.stretch_contrast``), so the cascades learn what they will see.
+  frames (``vision.cascades.recognizer.stretch_contrast``), so the cascades learn what they will see.
 - Positive crops are squares of side ``max(w, h)`` around the box centre (the cascades have square
   20x20 windows), augmented with small turns, scale and shift jitter, exposure/gamma changes, blur
   and downsampling (far hands), and mirroring where the gesture is symmetric in meaning.
@@ -44,7 +44,7 @@ import cv2
 import numpy as np
 
 from gesture_daemon.config import GESTURES
-from gesture_daemon.vision.recognizer import stretch_contrast
+from gesture_daemon.vision.cascades.recognizer import stretch_contrast
 
 Box = tuple[int, int, int, int]
 
@@ -497,7 +497,7 @@ def tune_thresholds(frame_cands: Sequence[tuple[str, Any, list[Any]]], rounds: i
     as the recognizer resolves it (a false detection elsewhere that outscores the hand costs the
     frame, so raising another gesture's threshold can win frames back)."""
     from gesture_daemon.train.evaluate import box_matches
-    from gesture_daemon.vision.recognizer import resolve
+    from gesture_daemon.vision.cascades.recognizer import resolve
 
     def objective(thr: dict[str, float]) -> int:
         total = 0
@@ -545,8 +545,8 @@ def calibrate(
 
     from gesture_daemon.config import CameraConfig, VisionConfig
     from gesture_daemon.train.evaluate import box_matches
+    from gesture_daemon.vision.cascades.recognizer import Recognizer
     from gesture_daemon.vision.distance import fit_hand_per_box
-    from gesture_daemon.vision.recognizer import Recognizer
 
     present = {g: f"{g}.xml" for g in GESTURES if (cascades / f"{g}.xml").is_file()}
     jobs = [(g, k, i) for k, g in enumerate(GESTURES) if g in present for i in range(per_gesture)]

@@ -20,7 +20,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from gesture_daemon.errors import UserInputError
-from gesture_daemon.vision.cascade import VARIANCE_GATE, CascadeEvaluator, IntegralImages, integral_images
+from gesture_daemon.vision.cascades.model import (
+    VARIANCE_GATE,
+    CascadeEvaluator,
+    IntegralImages,
+    integral_images,
+)
 
 __all__ = [
     "InfoEntry",

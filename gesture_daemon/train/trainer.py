@@ -38,7 +38,7 @@ from gesture_daemon.logs import get_logger
 from gesture_daemon.train.boost import BoostParams, StageModel, bin_features, train_stage
 from gesture_daemon.train.features import FeatureMode, FeaturePool, sample_integrals
 from gesture_daemon.train.samples import NegativeSampler, load_positives, read_bg_list
-from gesture_daemon.vision.cascade import (
+from gesture_daemon.vision.cascades.model import (
     Cascade,
     CascadeError,
     CascadeEvaluator,

@@ -4,7 +4,7 @@ Usage: ``python -m gesture_daemon.train.verifier --cascades cascades [--hands DI
 (``make cascades`` runs it after the cascades).
 
 Owns: collecting candidate windows (every cascade, whole frames, no thresholds) on training frames,
-labelling them against the truth, describing them (``vision.verifier.describe``), training the
+labelling them against the truth, describing them (``vision.cascades.verifier.describe``), training the
 perceptron (numpy, Adam; ``train_network``), and choosing ``vision.verifier_margin`` on separate calibration frames.
 Must not: touch the evaluation seeds (``gesture-daemon synth`` datasets, the held-out sessions of
 hands-real), or write anything but ``<cascades>/verifier.xml`` and files in the work folder.
@@ -36,7 +36,14 @@ import cv2
 import numpy as np
 
 from gesture_daemon.config import GESTURES, VisionConfig
-from gesture_daemon.vision.verifier import CLASSES, FEATURES, Network, describe, load_network, verdict_from
+from gesture_daemon.vision.cascades.verifier import (
+    CLASSES,
+    FEATURES,
+    Network,
+    describe,
+    load_network,
+    verdict_from,
+)
 
 Box = tuple[int, int, int, int]
 
@@ -66,7 +73,7 @@ _REC: Any = None
 
 def _init(cascades: str) -> None:
     global _REC
-    from gesture_daemon.vision.recognizer import Recognizer
+    from gesture_daemon.vision.cascades.recognizer import Recognizer
 
     cv2.setNumThreads(1)
     present = {g: f"{g}.xml" for g in GESTURES}
@@ -118,7 +125,7 @@ def label_windows(
 def _synth_job(job: tuple[str, int, int]) -> tuple[np.ndarray, np.ndarray]:
     from gesture_daemon.synth.render import SceneSpec, render_scene
     from gesture_daemon.train.make_cascades import CONDITIONS
-    from gesture_daemon.vision.recognizer import prepare_frame
+    from gesture_daemon.vision.cascades.recognizer import prepare_frame
 
     gesture, k, i = job
     light, bg, (lo, hi) = CONDITIONS[i % len(CONDITIONS)]
@@ -135,7 +142,7 @@ def _synth_job(job: tuple[str, int, int]) -> tuple[np.ndarray, np.ndarray]:
 
 def _real_job(job: tuple[str, str, list[tuple[str, Box, int, int]]]) -> tuple[np.ndarray, np.ndarray]:
     from gesture_daemon.train.evaluate import apply_transform, transform_box
-    from gesture_daemon.vision.recognizer import prepare_frame
+    from gesture_daemon.vision.cascades.recognizer import prepare_frame
 
     path, transform, boxes = job
     colour = cv2.imread(path, cv2.IMREAD_COLOR)
@@ -227,7 +234,7 @@ CalibrationFrame = tuple[str, np.ndarray, np.ndarray, np.ndarray]
 def _calibration_job(job: tuple[str, int, int]) -> CalibrationFrame:
     from gesture_daemon.train.evaluate import box_matches
     from gesture_daemon.train.make_cascades import _render_calibration
-    from gesture_daemon.vision.recognizer import prepare_frame
+    from gesture_daemon.vision.cascades.recognizer import prepare_frame
 
     gesture, image, box, _distance = _render_calibration(job)
     grey = prepare_frame(image)

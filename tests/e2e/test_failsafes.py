@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from gesture_daemon.sim.simulator import Simulator
-from gesture_daemon.vision.recognizer import Recognizer
+from gesture_daemon.vision.cascades.recognizer import Recognizer
 
 from .harness import Flight, fly, settings_for
 

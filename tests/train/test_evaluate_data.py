@@ -21,7 +21,7 @@ from gesture_daemon.train.evaluate import (
     parse_labels,
     transform_box,
 )
-from gesture_daemon.vision.recognizer import Detection
+from gesture_daemon.vision.cascades.recognizer import Detection
 
 
 @pytest.mark.parametrize("transform", ["", "ccw", "cw", "mirror", "cw+mirror", "ccw+mirror"])

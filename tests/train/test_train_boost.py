@@ -6,7 +6,7 @@ import numpy as np
 
 from gesture_daemon.train.boost import BoostParams, bin_features, stage_threshold, train_stage, trim_mask
 from gesture_daemon.train.features import FeatureMode, FeaturePool, sample_integrals
-from gesture_daemon.vision.cascade import Cascade, CascadeEvaluator, Stage
+from gesture_daemon.vision.cascades.model import Cascade, CascadeEvaluator, Stage
 
 
 def test_trimming_drops_the_lightest_samples_holding_five_percent() -> None:

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from gesture_daemon.train.features import FeatureMode, FeaturePool, sample_integrals
-from gesture_daemon.vision.cascade import (
+from gesture_daemon.vision.cascades.model import (
     Cascade,
     CascadeEvaluator,
     Stage,

@@ -19,7 +19,7 @@ from gesture_daemon.train.samples import (
     read_bg_list,
     read_info_file,
 )
-from gesture_daemon.vision.cascade import CascadeEvaluator, load_cascade
+from gesture_daemon.vision.cascades.model import CascadeEvaluator, load_cascade
 
 from .conftest import ShapeData
 
@@ -109,7 +109,7 @@ def test_stage_zero_mining_keeps_only_windows_past_the_variance_gate(shape_data:
 
 def test_mined_windows_are_ones_the_cascade_and_opencv_accept(shape_data: ShapeData, tmp_path: Path) -> None:
     src = Path(cv2.data.haarcascades) / "haarcascade_frontalface_default.xml"
-    from gesture_daemon.vision.cascade import save_cascade
+    from gesture_daemon.vision.cascades.model import save_cascade
 
     part = load_cascade(src).truncated(2)
     save_cascade(part, tmp_path / "two.xml")

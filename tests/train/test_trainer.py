@@ -14,7 +14,7 @@ import structlog
 
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.train.trainer import TrainParams, TrainResult, stages_dir, train_cascade
-from gesture_daemon.vision.cascade import CascadeEvaluator, load_cascade
+from gesture_daemon.vision.cascades.model import CascadeEvaluator, load_cascade
 
 from .conftest import ShapeData, background
 

@@ -14,7 +14,7 @@ import cv2
 import numpy as np
 import pytest
 
-from gesture_daemon.vision.cascade import (
+from gesture_daemon.vision.cascades.model import (
     Cascade,
     CascadeEvaluator,
     integral_images,

@@ -12,7 +12,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from gesture_daemon.errors import UserInputError
-from gesture_daemon.vision.cascade import (
+from gesture_daemon.vision.cascades.model import (
     Cascade,
     CascadeError,
     CascadeEvaluator,

@@ -10,7 +10,7 @@ import pytest
 from gesture_daemon.config import GESTURES, VisionConfig
 from gesture_daemon.synth.render import SceneSpec, render_scene
 from gesture_daemon.train.evaluate import box_matches
-from gesture_daemon.vision.recognizer import PROJECT_ROOT, Recognizer, resolve
+from gesture_daemon.vision.cascades.recognizer import PROJECT_ROOT, Recognizer, resolve
 
 CASCADES = PROJECT_ROOT / "cascades"
 

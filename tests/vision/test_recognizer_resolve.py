@@ -12,8 +12,7 @@ import pytest
 from gesture_daemon.config import GESTURES, CameraConfig, VisionConfig
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.synth.camera import distance_from_height_px, hand_height_px
-from gesture_daemon.vision.distance import estimate_distance_m, fit_hand_per_box, focal_for_frame
-from gesture_daemon.vision.recognizer import (
+from gesture_daemon.vision.cascades.recognizer import (
     Candidate,
     CascadeInfo,
     Recognizer,
@@ -22,6 +21,7 @@ from gesture_daemon.vision.recognizer import (
     read_cascade_info,
     resolve,
 )
+from gesture_daemon.vision.distance import estimate_distance_m, fit_hand_per_box, focal_for_frame
 
 FACE = Path(cv2.data.haarcascades) / "haarcascade_frontalface_default.xml"
 

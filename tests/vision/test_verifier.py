@@ -10,8 +10,8 @@ import pytest
 
 from gesture_daemon.config import GESTURES, VisionConfig
 from gesture_daemon.train.verifier import JITTER, choose_margin, collect, label_windows, train_network
-from gesture_daemon.vision.recognizer import PROJECT_ROOT, Candidate, CascadeLoadError, Recognizer
-from gesture_daemon.vision.verifier import (
+from gesture_daemon.vision.cascades.recognizer import PROJECT_ROOT, Candidate, CascadeLoadError, Recognizer
+from gesture_daemon.vision.cascades.verifier import (
     CLASSES,
     FEATURES,
     PATCH_PX,

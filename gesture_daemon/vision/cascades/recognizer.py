@@ -19,8 +19,8 @@ Theory of operation
    turned into a margin over the last stage's threshold, divided by the largest margin that stage
    can produce (from its leaf values), so 0 = barely passed and 1 = the strongest possible window;
    the member count enters as ``n / (n + 4)``. ``score = 0.5 * margin + 0.5 * support``, in [0, 1].
-4. Resolution, with the verifier (``vision.verifier``, the default): the frame's best candidates
-   (up to ``MAX_VERIFIED``, by score) go to ``vision.verifier.Verifier``, which names each window's
+4. Resolution, with the verifier (``vision.cascades.verifier``, the default): the frame's best candidates
+   (up to ``MAX_VERIFIED``, by score) go to ``vision.cascades.verifier.Verifier``, which names each window's
    gesture (whichever cascade proposed it) and how much it beats ``none``; the best margin of at
    least ``verifier_margin`` wins, and the detection's score is that margin mapped into (0, 1).
    Without the verifier: candidates below their gesture's ``score_thresholds`` are dropped; the
@@ -48,10 +48,9 @@ import numpy as np
 from gesture_daemon.config import GESTURES, VisionConfig
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.logs import get_logger
+from gesture_daemon.vision.cascades.verifier import Verifier, VerifierLoadError
+from gesture_daemon.vision.detection import Box, Detection, bearing_deg
 from gesture_daemon.vision.distance import estimate_distance_m
-from gesture_daemon.vision.verifier import Verifier, VerifierLoadError
-
-Box = tuple[int, int, int, int]
 
 GROUP_EPS = 0.2
 """OpenCV's ``detectMultiScale`` grouping tolerance."""
@@ -68,17 +67,6 @@ MAX_VERIFIED = 48
 
 class CascadeLoadError(UserInputError):
     """A cascade file that is missing or that OpenCV cannot load."""
-
-
-@dataclass(frozen=True)
-class Detection:
-    """The recognizer's answer for one frame."""
-
-    gesture: str
-    box: Box
-    score: float
-    distance_m: float
-    neighbors: int
 
 
 @dataclass(frozen=True)
@@ -143,7 +131,7 @@ class _Cascade:
     info: CascadeInfo
 
 
-PROJECT_ROOT = Path(__file__).resolve().parents[2]
+PROJECT_ROOT = Path(__file__).resolve().parents[3]
 """The source checkout, whose ``cascades/`` holds the shipped cascades."""
 
 
@@ -536,7 +524,11 @@ class Recognizer:
     def _detection(self, c: Candidate, width: int, height: int) -> Detection:
         ratio = self.config.hand_per_box.get(c.gesture, 1.0)
         distance = estimate_distance_m(c.box[3], self.config.camera, width, height, ratio)
-        return Detection(c.gesture, c.box, round(c.score, 4), distance, c.neighbors)
+        centre_x = c.box[0] + c.box[2] / 2.0
+        bearing = bearing_deg(centre_x, self.config.camera, width, height)
+        return Detection(
+            c.gesture, c.box, round(c.score, 4), distance, c.neighbors, bearing_deg=round(bearing, 2)
+        )
 
 
 STRETCH_PERCENTILES = (0.5, 99.5)
