@@ -65,6 +65,7 @@ from gesture_daemon.link.video_link import VideoLink
 from gesture_daemon.logs import get_logger
 from gesture_daemon.runmarker import own_marker_path, run_marker
 from gesture_daemon.sdnotify import Notifier, WatchdogPinger
+from gesture_daemon.telemetry import Telemetry
 from gesture_daemon.vision.backends import make_recognizer
 from gesture_daemon.vision.pipeline import Classified, ClassifierPool, FrameQueue
 
@@ -208,6 +209,7 @@ class Daemon:
         self.log = get_logger("daemon")
         self.notifier = notifier if notifier is not None else Notifier()
         self.summary = RunSummary()
+        self.telemetry = Telemetry()
         self._narrator = Narrator(narrate, clock()) if narrate is not None else None
         self._recognizer_factory = recognizer_factory or self._default_recognizer_factory(settings)
         drone = settings.drone
@@ -285,6 +287,7 @@ class Daemon:
 
     def _on_navdata(self, nav: Navdata, arrival_s: float) -> None:
         self._latest_nav = nav
+        self.telemetry.publish("navdata", arrival_s, (nav, arrival_s))
         demo = nav.demo
         if demo is None:
             status = DroneStatus.from_navdata(nav.state)
@@ -303,6 +306,7 @@ class Daemon:
         self.pilot.feed(status, arrival_s)
 
     def _on_pave(self, frame: PaveFrame, arrival_s: float) -> None:
+        self.telemetry.publish("pave", arrival_s, (frame, arrival_s))
         if len(self._pave_backlog) == self._pave_backlog.maxlen:
             self.pave_dropped += 1
         self._pave_backlog.append((frame, arrival_s))
@@ -311,6 +315,7 @@ class Daemon:
     async def _on_classified(self, result: Classified) -> None:
         now = self._clock()
         det = result.detection
+        self.telemetry.publish("classified", now, result)
         self.pilot.feed(
             ClassifierResult(
                 frame_number=result.frame_number,
@@ -334,6 +339,7 @@ class Daemon:
             return [at.ref(takeoff=False), at.hover()]
         self._last_decision = decision
         self._beats["command_loop"] = now
+        self.telemetry.publish("decision", now, decision)
         self._emit_logs(decision, now)
         for led in decision.leds:
             self._oneshots.append(self._led_command(led))
@@ -386,6 +392,7 @@ class Daemon:
                 self.summary.failsafes.append(f"{fields.get('rule')}: {fields.get('action')}")
             elif event.event == "flight_state_changed":
                 self.summary.phases.append(str(fields.get("to_phase")))
+            self.telemetry.publish("event", now, (event.event, fields))
             if self._narrator is not None:
                 self._narrator.event(now, event.event, fields)
 
@@ -435,6 +442,7 @@ class Daemon:
             for decoded in frames:
                 self.frames_decoded += 1
                 self._last_frame = decoded
+                self.telemetry.publish("frame", now, decoded)
                 self.frame_queue.put(decoded)
                 self.pilot.feed(VideoFrameSeen(decoded.frame_number), now)
 
