@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 HANDS  ?= ../shared/data/hands-real
 
-.PHONY: run test lint typecheck pytest bench cascades install uninstall clean
+.PHONY: run test lint typecheck pytest bench cascades models install uninstall clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -15,10 +15,15 @@ $(STAMP): $(BIN)/python pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-run: $(STAMP)
+# MediaPipe's hand models (Apache-2.0), from the pinned mediapipe wheel into ~/.cache/gesture-daemon/models,
+# checked by SHA-256; nothing is downloaded when they are already there and intact.
+models: $(STAMP)
+	$(BIN)/gesture-daemon fetch-models
+
+run: $(STAMP) models
 	$(BIN)/gesture-daemon run --simulate --scenario scenarios/demo.yaml --config config.yaml --narrate --log-file out/demo-log.jsonl
 
-test: $(STAMP) lint typecheck pytest
+test: $(STAMP) models lint typecheck pytest
 
 lint: $(STAMP)
 	$(BIN)/ruff check gesture_daemon tests benchmarks
@@ -27,7 +32,7 @@ lint: $(STAMP)
 typecheck: $(STAMP)
 	$(BIN)/mypy
 
-pytest: $(STAMP)
+pytest: $(STAMP) models
 	$(BIN)/python -m pytest -q -p no:cacheprovider
 
 bench: $(STAMP)
@@ -40,10 +45,10 @@ cascades: $(STAMP)
 # The systemd service: a venv in $(PREFIX)/opt/gesture-daemon/venv, the unit, the config (kept if changed).
 PREFIX ?= /
 INSTALL_FLAGS ?=
-install: $(STAMP)
+install: $(STAMP) models
 	$(BIN)/gesture-daemon install-service --prefix $(PREFIX) $(INSTALL_FLAGS)
 
-uninstall: $(STAMP)
+uninstall: $(STAMP) models
 	$(BIN)/gesture-daemon install-service --uninstall --prefix $(PREFIX) $(INSTALL_FLAGS)
 
 clean:

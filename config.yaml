@@ -128,6 +128,49 @@ vision:
     diagonal_fov_deg: 92.0
     # Height of the operator's hand (wrist to fingertip), in metres. Default: 0.19.
     hand_height_m: 0.19
+  # The landmark backend.
+  landmarks:
+    # Folder of the model files (empty: `$GESTURE_DAEMON_MODELS`, else `~/.cache/gesture-daemon/models`). Default: ''.
+    models_dir: ''
+    # Palm detector variant. Default: full.
+    palm_model: full
+    # Hand landmark model variant. Default: full.
+    landmark_model: full
+    # LiteRT threads per worker. Default: 1.
+    threads: 1
+    # Minimum palm detector score. Default: 0.5.
+    palm_score: 0.5
+    # Minimum hand presence for a newly found hand (landmark model). Default: 0.8.
+    presence: 0.8
+    # Minimum hand presence to keep tracking a hand into the next frame. Default: 0.5.
+    track_presence: 0.5
+    # Square search tiles while no hand is tracked, as fractions of the frame height (coarse to fine). Default: [0.6, 0.4].
+    search_tiles: [0.6, 0.4]
+    # Overlap of neighbouring search tiles. Default: 0.3.
+    tile_overlap: 0.3
+    # Hands examined per frame (the best gesture wins). Default: 2.
+    max_hands: 2
+    # Weakest finger's agreement with a gesture's pattern for it to count. Default: 0.5.
+    min_gesture_score: 0.5
+    # Finger bend at or below this: extended, in degrees. Default: 50.0.
+    straight_deg: 50.0
+    # Finger bend at or above this: curled, in degrees. Default: 110.0.
+    curled_deg: 110.0
+    # Thumb tip to little-finger base, in palm sizes: the thumb is out beyond it. Default: 1.2.
+    thumb_reach: 1.2
+    # Go: the index within this of horizontal, in degrees. Default: 40.0.
+    go_max_tilt_deg: 40.0
+    # Go: where the index points in the drone's unmirrored picture (as the renderer and `evaluate` draw it). Default: picture_left.
+    go_points_to: picture_left
+    # The picture is mirrored (a selfie webcam); the drone's is not. Default: false.
+    mirrored: false
+    # Which of the operator's hands may show each gesture. Default: see below.
+    hands:
+      fist: any
+      go: any
+      little_finger: any
+      palm: any
+      v_shape: any
 
 # Gestures to commands.
 control:

@@ -25,6 +25,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "detect",
     "evaluate",
     "install_service",
+    "fetch_models",
 )
 
 

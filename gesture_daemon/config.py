@@ -150,6 +150,86 @@ class CameraConfig(_Model):
         return (diag / 2.0) / math.tan(math.radians(self.diagonal_fov_deg) / 2.0)
 
 
+HandSide = Literal["any", "left", "right"]
+
+
+def _any_hand() -> dict[str, HandSide]:
+    return {g: "any" for g in GESTURES}
+
+
+class LandmarksConfig(_Model):
+    """The landmark backend: MediaPipe's palm detector and hand-landmark model on LiteRT."""
+
+    models_dir: str = Field(
+        "",
+        description="Folder of the model files (empty: `$GESTURE_DAEMON_MODELS`, else `~/.cache/gesture-daemon/models`).",
+    )
+    palm_model: Literal["full", "lite"] = Field("full", description="Palm detector variant.")
+    landmark_model: Literal["full", "lite"] = Field("full", description="Hand landmark model variant.")
+    threads: int = Field(1, ge=1, le=16, description="LiteRT threads per worker.")
+    palm_score: float = Field(0.5, ge=0.05, le=0.99, description="Minimum palm detector score.")
+    presence: float = Field(
+        0.8, ge=0.0, le=1.0, description="Minimum hand presence for a newly found hand (landmark model)."
+    )
+    track_presence: float = Field(
+        0.5, ge=0.0, le=1.0, description="Minimum hand presence to keep tracking a hand into the next frame."
+    )
+    search_tiles: list[float] = Field(
+        default_factory=lambda: [0.6, 0.4],
+        description="Square search tiles while no hand is tracked, as fractions of the frame height (coarse to fine).",
+    )
+    tile_overlap: float = Field(0.3, ge=0.0, le=0.75, description="Overlap of neighbouring search tiles.")
+    max_hands: int = Field(2, ge=1, le=4, description="Hands examined per frame (the best gesture wins).")
+    min_gesture_score: float = Field(
+        0.5,
+        ge=0.0,
+        le=1.0,
+        description="Weakest finger's agreement with a gesture's pattern for it to count.",
+    )
+    straight_deg: float = Field(
+        50.0, ge=0, le=180, description="Finger bend at or below this: extended, in degrees."
+    )
+    curled_deg: float = Field(
+        110.0, ge=0, le=360, description="Finger bend at or above this: curled, in degrees."
+    )
+    thumb_reach: float = Field(
+        1.2,
+        ge=0.2,
+        le=3.0,
+        description="Thumb tip to little-finger base, in palm sizes: the thumb is out beyond it.",
+    )
+    go_max_tilt_deg: float = Field(
+        40.0, ge=5, le=90, description="Go: the index within this of horizontal, in degrees."
+    )
+    go_points_to: Literal["picture_right", "picture_left"] = Field(
+        "picture_left",
+        description="Go: where the index points in the drone's unmirrored picture (as the renderer and `evaluate` draw it).",
+    )
+    mirrored: bool = Field(
+        False, description="The picture is mirrored (a selfie webcam); the drone's is not."
+    )
+    hands: dict[str, HandSide] = Field(
+        default_factory=lambda: _any_hand(),
+        description="Which of the operator's hands may show each gesture.",
+    )
+
+    @field_validator("hands")
+    @classmethod
+    def _known_gestures(cls, value: dict[str, Any]) -> dict[str, Any]:
+        unknown = sorted(set(value) - set(GESTURES))
+        if unknown:
+            raise ValueError(f"unknown gesture {unknown[0]!r}; expected one of {', '.join(GESTURES)}")
+        return value
+
+    @model_validator(mode="after")
+    def _ordered(self) -> LandmarksConfig:
+        if self.curled_deg <= self.straight_deg:
+            raise ValueError("curled_deg must be above straight_deg")
+        if any(not 0.05 <= t <= 1.0 for t in self.search_tiles):
+            raise ValueError("search_tiles: each tile is a fraction of the frame height in [0.05, 1]")
+        return self
+
+
 class VisionConfig(_Model):
     """The five-gesture recognizer."""
 
@@ -225,6 +305,7 @@ class VisionConfig(_Model):
         "thread", description="Classifier workers as threads (OpenCV releases the GIL) or processes."
     )
     camera: CameraConfig = Field(default_factory=CameraConfig, description="Front camera model.")
+    landmarks: LandmarksConfig = Field(default_factory=LandmarksConfig, description="The landmark backend.")
 
     @field_validator("cascades", "score_thresholds", "hand_per_box")
     @classmethod

@@ -51,6 +51,7 @@ class Layout:
     config_dir: Path
     config: Path
     cascades: Path
+    models: Path
     docs: Path
     manifest: Path
 
@@ -78,6 +79,7 @@ def make_layout(prefix: Path | str = "/", venv: Path | str | None = None) -> Lay
         config_dir=config_dir,
         config=config_dir / "config.yaml",
         cascades=home / "cascades",
+        models=home / "models",
         docs=home / "docs",
         manifest=home / MANIFEST_NAME,
     )
@@ -113,6 +115,9 @@ _CASCADES_DIR = re.compile(
 )
 
 
+_MODELS_DIR = re.compile(r"^(?P<lead>\s*models_dir:[ \t]*)(?P<value>[^#\n]*?)(?P<tail>[ \t]*(#.*)?)$", re.M)
+
+
 def render_config(source_text: str, layout: Layout) -> str:
     """The config the service gets: the checkout's ``config.yaml`` with a relative
     ``vision.cascades_dir`` pointed at the installed cascades. Pictures stay relative: the unit's
@@ -125,7 +130,14 @@ def render_config(source_text: str, layout: Layout) -> str:
             value = str(layout.cascades)  # install copies the checkout's cascades/*.xml there
         return f"{match.group('lead')}{value}{match.group('tail')}"
 
+    def models(match: re.Match[str]) -> str:
+        value = match.group("value").strip().strip("'\"")
+        if not value.startswith("/"):
+            value = str(layout.models)  # install copies the checked hand models there
+        return f"{match.group('lead')}{value}{match.group('tail')}"
+
     text = _CASCADES_DIR.sub(absolute, source_text, count=1)
+    text = _MODELS_DIR.sub(models, text, count=1)
     try:
         parse_settings(yaml.safe_load(text), "config.yaml")
     except (ConfigError, yaml.YAMLError) as err:
@@ -286,7 +298,20 @@ def install(
             f"no cascades in {source / 'cascades'}; train them (`make cascades`) and re-install"
         )
     docs = [p for p in (source / "docs" / "service.md",) if p.is_file()]
+    from gesture_daemon.vision.landmarks.models import MODEL_FILES, default_models_dir, missing_or_corrupt
+
+    model_cache = default_models_dir()
+    models = [] if missing_or_corrupt(model_cache) else [model_cache / n for n in MODEL_FILES]
+    if models:
+        report.act(f"copy {len(models)} hand model(s) to {layout.models}")
+    else:
+        report.notes.append(
+            f"no intact hand models in {model_cache}: run `gesture-daemon fetch-models` and re-install "
+            "(the default landmark backend needs them)"
+        )
     if not dry_run:
+        for model in models:
+            _write(layout.models / model.name, model.read_bytes(), 0o644)
         for xml in cascades:
             _write(layout.cascades / xml.name, xml.read_bytes(), 0o644)
         for doc in docs:
@@ -319,6 +344,7 @@ def install(
         "config": str(layout.config),
         "config_sha256": _sha256(new_bytes),
         "files": [str(layout.cascades / x.name) for x in cascades]
+        + [str(layout.models / m.name) for m in models]
         + [str(layout.docs / d.name) for d in docs],
     }
     report.act(f"write {layout.manifest}")
@@ -343,7 +369,7 @@ def _read_manifest(layout: Layout) -> dict[str, object]:
 
 
 def uninstall(layout: Layout, source: Path | None = None, *, dry_run: bool = False) -> Report:
-    """Remove the venv, unit, cascades, docs and an unchanged config; keep a changed config."""
+    """Remove the venv, unit, cascades, hand models, docs and an unchanged config; keep a changed config."""
     report = Report(dry_run=dry_run)
     manifest = _read_manifest(layout)
     known: set[str] = set()
@@ -385,7 +411,7 @@ def uninstall(layout: Layout, source: Path | None = None, *, dry_run: bool = Fal
         if not dry_run:
             layout.manifest.unlink()
     if not dry_run:
-        for folder in (layout.cascades, layout.docs, layout.home, layout.config_dir):
+        for folder in (layout.cascades, layout.models, layout.docs, layout.home, layout.config_dir):
             if folder.is_dir() and not any(folder.iterdir()):
                 folder.rmdir()
     report.notes.append("pictures in /var/lib/gesture-daemon (the state directory) are left alone")

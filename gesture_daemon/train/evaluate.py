@@ -90,6 +90,8 @@ class Sample:
     session: str | None = None
     transform: str = ""
     source: str = "synth"
+    composite: Any = None
+    """A ``train.shrink.Composite``: the photograph shrunk onto a drone-sized frame (else ``None``)."""
 
     @property
     def gesture(self) -> str:
@@ -110,7 +112,12 @@ class Sample:
         image = cv2.imread(str(self.path), cv2.IMREAD_COLOR)
         if image is None:
             raise DatasetError(f"cannot read image {self.path}")
-        return apply_transform(image, self.transform)
+        image = apply_transform(image, self.transform)
+        if self.composite is not None:
+            from gesture_daemon.train.shrink import compose
+
+            image = compose(image, self.composite)
+        return image
 
 
 def apply_transform(image: np.ndarray, transform: str) -> np.ndarray:

@@ -71,6 +71,12 @@ def test_install_then_uninstall_a_real_venv(tmp_path: Path) -> None:
     # The config is valid and finds the installed cascades.
     assert layout.config.read_text() == expected_config(prefix)
     assert load_settings(layout.config).vision.cascades_dir == layout.cascades
+    # the hand models are copied beside the venv, checked, and the installed config points at them
+    assert load_settings(layout.config).vision.landmarks.models_dir == str(layout.models)
+    from gesture_daemon.vision.landmarks.models import MODEL_FILES, missing_or_corrupt
+
+    assert sorted(p.name for p in layout.models.iterdir()) == sorted(MODEL_FILES)
+    assert missing_or_corrupt(layout.models) == []
     assert "systemctl daemon-reload" in proc.stdout
     assert "systemctl enable --now gesture-daemon" in proc.stdout
     # With the real executable in place, systemd accepts the installed unit as it is.
