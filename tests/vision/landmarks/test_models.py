@@ -51,7 +51,9 @@ def test_a_corrupt_file_in_the_wheel_is_refused_and_not_put_in_place(tmp_path: P
 
 
 def test_a_wheel_without_the_models_says_so(tmp_path: Path) -> None:
-    with pytest.raises(ModelError, match=r"has no mediapipe/modules/palm_detection/palm_detection_full\.tflite"):
+    with pytest.raises(
+        ModelError, match=r"has no mediapipe/modules/palm_detection/palm_detection_full\.tflite"
+    ):
         fetch_models(tmp_path / "m", wheel=_wheel_from_cache(tmp_path, drop="palm_detection_full.tflite"))
     not_zip = tmp_path / "x.whl"
     not_zip.write_text("nope")
