@@ -150,8 +150,8 @@ vision:
     tile_overlap: 0.3
     # Hands examined per frame (the best gesture wins). Default: 2.
     max_hands: 2
-    # Weakest finger's agreement with a gesture's pattern for it to count. Default: 0.5.
-    min_gesture_score: 0.5
+    # Weakest finger's agreement with a gesture's pattern for it to count. Default: 0.6.
+    min_gesture_score: 0.6
     # Finger bend at or below this: extended, in degrees. Default: 50.0.
     straight_deg: 50.0
     # Finger bend at or above this: curled, in degrees. Default: 110.0.

@@ -181,7 +181,7 @@ class LandmarksConfig(_Model):
     tile_overlap: float = Field(0.3, ge=0.0, le=0.75, description="Overlap of neighbouring search tiles.")
     max_hands: int = Field(2, ge=1, le=4, description="Hands examined per frame (the best gesture wins).")
     min_gesture_score: float = Field(
-        0.5,
+        0.6,
         ge=0.0,
         le=1.0,
         description="Weakest finger's agreement with a gesture's pattern for it to count.",

@@ -20,6 +20,7 @@ from gesture_daemon.config import Settings, load_settings
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.vision.backends import BACKENDS, make_recognizer
 from gesture_daemon.vision.detection import Detection
+from gesture_daemon.vision.overlay import draw_detection
 
 
 def register(sub: Any) -> None:
@@ -64,20 +65,12 @@ def detection_record(path: Path, d: Detection | None) -> dict[str, Any]:
         "score": d.score,
         "distance_m": round(d.distance_m, 3) if math.isfinite(d.distance_m) else None,
         "neighbors": d.neighbors,
+        "bearing_deg": d.bearing_deg,
+        "backend": d.backend,
+        "handedness": d.handedness,
+        "presence": d.presence,
+        "landmarks": [list(p) for p in d.landmarks] if d.landmarks is not None else None,
     }
-
-
-def draw_detection(image: np.ndarray, d: Detection | None) -> np.ndarray:
-    """A copy of ``image`` with the detection's box and label."""
-    out = image.copy()
-    if d is None:
-        cv2.putText(out, "none", (8, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.7, (0, 0, 255), 2, cv2.LINE_AA)
-        return out
-    x, y, w, h = d.box
-    cv2.rectangle(out, (x, y), (x + w, y + h), (0, 255, 0), 2)
-    label = f"{d.gesture} {d.score:.2f} {d.distance_m:.2f}m"
-    cv2.putText(out, label, (x, max(16, y - 6)), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (0, 255, 0), 2, cv2.LINE_AA)
-    return out
 
 
 def run(args: argparse.Namespace) -> int:
@@ -101,7 +94,7 @@ def run(args: argparse.Namespace) -> int:
         else:
             print(
                 f"{path}: {d.gesture} box={d.box[0]},{d.box[1]},{d.box[2]},{d.box[3]} "
-                f"score={d.score:.3f} distance={d.distance_m:.2f}m neighbors={d.neighbors}"
+                f"score={d.score:.3f} distance={d.distance_m:.2f}m bearing={d.bearing_deg:+.1f}deg backend={d.backend}"
             )
         if draw_dir is not None:
             out = draw_dir / (path.stem + ".png")

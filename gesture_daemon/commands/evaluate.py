@@ -14,8 +14,9 @@ from typing import Any
 
 from gesture_daemon.commands.detect import settings_and_base
 from gesture_daemon.errors import UserInputError
-from gesture_daemon.train.evaluate import evaluate, load_dataset
+from gesture_daemon.train.evaluate import Sample, evaluate, load_dataset
 from gesture_daemon.train.report import summary_text, write_report
+from gesture_daemon.train.shrink import held_out, parse_frame, photo_backgrounds, shrink_samples
 from gesture_daemon.vision.backends import BACKENDS, make_recognizer
 
 
@@ -46,13 +47,51 @@ def register(sub: Any) -> None:
         default=None,
         help="recognizer backend (default: vision.backend of the config)",
     )
+    p.add_argument(
+        "--sessions", metavar="S,...", help="only these recording sessions (annotations.csv's session column)"
+    )
+    p.add_argument(
+        "--hand-px",
+        metavar="N|full",
+        help="shrink each photograph onto a drone-sized frame so its hand is N px tall (full: scaled 0.75), "
+        "over rooms and other sessions' photographs with their hands painted out, through JPEG 75",
+    )
+    p.add_argument(
+        "--frame", metavar="WxH", default="640x360", help="frame size for --hand-px (default 640x360)"
+    )
+    p.add_argument("--seed", type=int, default=1, help="seed of the --hand-px placement and backgrounds")
     p.set_defaults(func=run)
+
+
+def _select(samples: list[Sample], args: argparse.Namespace) -> list[Sample]:
+    everything = samples
+    if args.sessions:
+        wanted = [s.strip() for s in args.sessions.split(",") if s.strip()]
+        samples = held_out(samples, wanted)
+        if not samples:
+            raise UserInputError(f"--sessions {args.sessions}: no samples from those sessions")
+    if args.hand_px:
+        try:
+            hand_px = None if args.hand_px == "full" else int(args.hand_px)
+            frame = parse_frame(args.frame)
+        except ValueError:
+            raise UserInputError(
+                f"--hand-px {args.hand_px} --frame {args.frame}: expected N|full and WxH"
+            ) from None
+        if hand_px is not None and not 8 <= hand_px <= frame[1]:
+            raise UserInputError(f"--hand-px {hand_px}: expected 8..{frame[1]} (the frame's height)")
+        used = {s.session or "" for s in samples}
+        samples = shrink_samples(
+            samples, hand_px, frame=frame, photos=photo_backgrounds(everything, used), seed=args.seed
+        )
+    return samples
 
 
 def run(args: argparse.Namespace) -> int:
     settings, base = settings_and_base(args.config)
     data = Path(args.data)
     samples = load_dataset(data, args.labels)
+    samples = _select(samples, args)
     backend = args.backend or settings.vision.backend
     recognizer = make_recognizer(settings.vision, base, backend)
     result = evaluate(recognizer, samples, dataset=str(data))

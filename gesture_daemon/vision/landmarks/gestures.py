@@ -66,7 +66,7 @@ class RuleConfig:
     straight_deg: float = 50.0
     curled_deg: float = 110.0
     thumb_reach: float = 1.2
-    min_gesture_score: float = 0.5
+    min_gesture_score: float = 0.6
     go_max_tilt_deg: float = 40.0
     go_points_to: str = "picture_left"
     """``picture_right`` or ``picture_left``: where go's index points in the drone's (unmirrored) picture."""
