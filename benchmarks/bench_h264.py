@@ -6,7 +6,8 @@ drone's 640x368 encoded size), encoded once with libx264 Baseline at about the d
 (1 Mbit/s, an IDR every 15 frames), wrapped in PaVE. Reported: frames/s of ``decode`` (H.264 decode
 + BGR conversion + crop), wall and CPU time per frame, and the share of one core needed at the
 drone's 30 frames/s; also ``decode_backlog`` on 10-frame backlogs (skip to the newest IDR).
-Run: ``.venv/bin/python benchmarks/bench_h264.py [--frames N]`` (about 10 s on one core).
+Run: ``.venv/bin/python benchmarks/bench_h264.py [--frames N] [--hd]`` (about 10 s on one core);
+``--hd`` measures the 1280x720 stream (``drone.video_codec: h264_720p``, for far operators) instead.
 """
 
 from __future__ import annotations
@@ -26,21 +27,22 @@ from gesture_daemon.synth.live import OperatorCamera
 DRONE_FPS = 30.0
 
 
-def make_stream(n: int) -> list[PaveFrame]:
-    cam = OperatorCamera(640, 360, seed=3)
+def make_stream(n: int, hd: bool = False) -> list[PaveFrame]:
+    width, height, coded = (1280, 720, 720) if hd else (640, 360, 368)
+    cam = OperatorCamera(width, height, seed=3)
     enc = av.CodecContext.create("libx264", "w")
-    enc.width, enc.height, enc.pix_fmt = 640, 368, "yuv420p"
+    enc.width, enc.height, enc.pix_fmt = width, coded, "yuv420p"
     enc.time_base = Fraction(1, 30)
     enc.framerate = Fraction(30, 1)
     enc.gop_size = 15
     enc.max_b_frames = 0
-    enc.bit_rate = 1_000_000
+    enc.bit_rate = 4_000_000 if hd else 1_000_000
     enc.options = {"preset": "veryfast", "tune": "zerolatency", "profile": "baseline", "keyint_min": "15"}
     blobs: list[bytes] = []
     gestures = ["palm", "fist", "go", "v_shape", "little_finger", "none"]
     for i in range(n):
-        img = np.zeros((368, 640, 3), np.uint8)
-        img[:360] = cam.frame(
+        img = np.zeros((coded, width, 3), np.uint8)
+        img[:height] = cam.frame(
             gestures[(i // 45) % len(gestures)], "well_lit", "cluttered", 1.5, i / DRONE_FPS
         )
         frame = av.VideoFrame.from_ndarray(img, format="bgr24")
@@ -54,6 +56,10 @@ def make_stream(n: int) -> list[PaveFrame]:
                     timestamp_ms=int(k * 1000 / DRONE_FPS),
                     frame_type=FrameType.IDR if p.is_keyframe else FrameType.P,
                     header1_size=1 if p.is_keyframe else 0,
+                    display_width=width,
+                    display_height=height,
+                    encoded_width=width,
+                    encoded_height=coded,
                 )
             )
     return PaveParser().feed(b"".join(blobs))
@@ -81,12 +87,14 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=450, help="frames in the clip (450 = 15 s of video)")
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--hd", action="store_true", help="the 1280x720 stream (h264_720p)")
     args = ap.parse_args()
     t0 = time.perf_counter()
-    frames = make_stream(args.frames)
+    frames = make_stream(args.frames, args.hd)
     kbps = sum(len(f.payload) for f in frames) * 8 / (len(frames) / DRONE_FPS) / 1000
+    size = "1280x720" if args.hd else "640x368 -> 640x360"
     print(
-        f"clip: {len(frames)} frames 640x368 -> 640x360, {kbps:.0f} kbit/s at 30 fps "
+        f"clip: {len(frames)} frames {size}, {kbps:.0f} kbit/s at 30 fps "
         f"(encoded in {time.perf_counter() - t0:.1f} s)"
     )
     for threads in (1, 2):
