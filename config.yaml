@@ -247,3 +247,18 @@ simulator:
   video_header_size: 64
   # Seed of the simulated scene. Default: 7.
   seed: 7
+
+# Operator console.
+console:
+  # Serve the operator console (`run --console` turns it on). Default: false.
+  enabled: false
+  # Address and port the console listens on, `HOST:PORT`; any address but loopback needs the token. Default: 127.0.0.1:8080.
+  bind: 127.0.0.1:8080
+  # Token the console asks for when bound off loopback (empty = generate one at start and log it once). Default: ''.
+  token: ''
+  # Video streams served at once; more are refused (503). Default: 4.
+  max_clients: 4
+  # Highest frame rate of the console's video, in frames/s. Default: 15.0.
+  max_fps: 15.0
+  # JPEG quality of the console's video frames. Default: 70.
+  jpeg_quality: 70

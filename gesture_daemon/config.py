@@ -417,6 +417,42 @@ class SimulatorConfig(_Model):
     seed: int = Field(7, description="Seed of the simulated scene.")
 
 
+class ConsoleConfig(_Model):
+    """The operator console: a web page showing the drone's video, the recognizer and the state."""
+
+    enabled: bool = Field(False, description="Serve the operator console (`run --console` turns it on).")
+    bind: str = Field(
+        "127.0.0.1:8080",
+        description="Address and port the console listens on, `HOST:PORT`; any address but loopback needs the token.",
+    )
+    token: str = Field(
+        "",
+        description="Token the console asks for when bound off loopback (empty = generate one at start and log it once).",
+    )
+    max_clients: int = Field(
+        4, ge=1, le=32, description="Video streams served at once; more are refused (503)."
+    )
+    max_fps: float = Field(
+        15.0, gt=0, le=30, description="Highest frame rate of the console's video, in frames/s."
+    )
+    jpeg_quality: int = Field(70, ge=10, le=100, description="JPEG quality of the console's video frames.")
+
+    @field_validator("bind")
+    @classmethod
+    def _check_bind(cls, value: str) -> str:
+        host, sep, port = value.rpartition(":")
+        if not sep or not host or not port.isdigit() or not 0 <= int(port) <= 65535:
+            raise ValueError("HOST:PORT, for example 127.0.0.1:8080 (port 0 = any free port)")
+        return value
+
+    @field_validator("token")
+    @classmethod
+    def _check_token(cls, value: str) -> str:
+        if value and (len(value) < 16 or not value.isascii() or not value.isprintable() or " " in value):
+            raise ValueError("at least 16 printable ASCII characters without spaces, or empty")
+        return value
+
+
 class Settings(_Model):
     """The whole configuration file."""
 
@@ -430,6 +466,7 @@ class Settings(_Model):
     leds: LedConfig = Field(default_factory=LedConfig, description="LED feedback.")
     logging: LoggingConfig = Field(default_factory=LoggingConfig, description="Logs.")
     simulator: SimulatorConfig = Field(default_factory=SimulatorConfig, description="Simulator.")
+    console: ConsoleConfig = Field(default_factory=ConsoleConfig, description="Operator console.")
 
 
 @dataclass(frozen=True)

@@ -22,6 +22,7 @@ from gesture_daemon.control.events import (
     Event,
     LogEvent,
     NavdataSeen,
+    OperatorRequest,
     ShutdownRequested,
     VideoFrameSeen,
 )
@@ -41,6 +42,7 @@ __all__ = [
     "LogEvent",
     "Motion",
     "NavdataSeen",
+    "OperatorRequest",
     "PictureRequest",
     "Pilot",
     "ShutdownRequested",

@@ -177,7 +177,32 @@ class ConfigReloaded:
     settings: Settings
 
 
-Event = DroneStatus | NavdataSeen | VideoFrameSeen | ClassifierResult | ShutdownRequested | ConfigReloaded
+OPERATOR_COMMANDS: frozenset[str] = frozenset({"hover", "land"})
+"""What an operator may ask for outside gestures: nothing that takes off or flies."""
+
+
+@dataclass(frozen=True)
+class OperatorRequest:
+    """A person asked for ``hover`` or ``land`` by other means than a gesture (the console's buttons).
+
+    It goes through the same state machine as a gesture: land latches like a fist held in the air;
+    hover stops motion like a palm in the air (and motion then needs a fresh gesture); neither can
+    take off. ``source`` names where it came from, for the logs.
+    """
+
+    command: Literal["hover", "land"]
+    source: str = "console"
+
+
+Event = (
+    DroneStatus
+    | NavdataSeen
+    | VideoFrameSeen
+    | ClassifierResult
+    | ShutdownRequested
+    | ConfigReloaded
+    | OperatorRequest
+)
 """Everything ``Pilot.feed`` accepts."""
 
 LogLevel = Literal["debug", "info", "warning", "error"]

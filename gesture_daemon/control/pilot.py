@@ -49,6 +49,11 @@ Conventions (AR.Drone PCMD): roll negative = the drone flies to ITS left (the op
 drone, sees it move to the operator's right); pitch negative = forward (towards the operator),
 positive = backward; gaz positive = climb; yaw positive = clockwise.
 
+Operator requests. ``OperatorRequest`` (the console's Hover and Land buttons) goes through the same
+rules: land is accepted in TAKING_OFF or FLYING and latches like a fist; hover is accepted there
+too and disarms motion (a held motion gesture must be shown afresh); both are refused on the ground,
+while landing and while shutting down; nothing an operator request does can take off.
+
 Shutdown. ``ShutdownRequested`` on the ground (or before navdata) finishes at once; in the air it
 latches landing (take-off bit low from that tick) until the drone reports landed or
 ``shutdown.land_timeout_s`` passes, then ``done``. A second request changes nothing.
@@ -64,6 +69,7 @@ from gesture_daemon.config import DISCRETE_COMMANDS, MOTION_COMMANDS, Binding, C
 from gesture_daemon.control.debouncer import TIME_EPS_S, Debouncer, GestureChange, StableGesture
 from gesture_daemon.control.events import (
     CTRL_LANDED,
+    OPERATOR_COMMANDS,
     ClassifierResult,
     ConfigReloaded,
     DroneStatus,
@@ -71,6 +77,7 @@ from gesture_daemon.control.events import (
     LogEvent,
     LogLevel,
     NavdataSeen,
+    OperatorRequest,
     ShutdownRequested,
     VideoFrameSeen,
 )
@@ -301,6 +308,8 @@ class Pilot:
             self._on_shutdown(event, now)
         elif isinstance(event, ConfigReloaded):
             self._on_reload(event, now)
+        elif isinstance(event, OperatorRequest):
+            self._on_operator(event, now)
         else:
             raise ControlInputError(f"Pilot.feed cannot take {type(event).__name__}")
 
@@ -338,6 +347,37 @@ class Pilot:
         self._last_result_s = now
         self._gesture_logs(self._debouncer.add(result.gesture, result.score, result.distance_m, now))
         self._absent_since_disarm |= self._debouncer.absent_gestures()
+
+    def _on_operator(self, request: OperatorRequest, now: float) -> None:
+        if request.command not in OPERATOR_COMMANDS:
+            raise ControlInputError(f"an operator may ask for hover or land only, not {request.command!r}")
+        cmd = Command(request.command)
+        phase = self._flight.phase
+        fields: dict[str, object] = {
+            "command": cmd.value,
+            "gesture": None,
+            "source": request.source,
+            "phase": phase.value,
+        }
+        reason: str | None = None
+        if self.shutting_down:
+            reason = "shutting_down"
+        elif phase is FlightPhase.LANDING:
+            reason = "landing_latched"
+        elif phase not in (FlightPhase.TAKING_OFF, FlightPhase.FLYING):
+            reason = "not_flying"
+        if reason is not None:
+            self._push(LogEvent("command_rejected", now, "info", {**fields, "reason": reason}))
+            return
+        self._push(LogEvent("command_accepted", now, "info", fields))
+        self._last_command = cmd
+        self._led(self.settings.leds.accept_anim, f"{request.source}:{cmd.value}")
+        if cmd is Command.LAND:
+            self._last_discrete_s = now
+            self._flight_logs(phase, self._flight.request_land(now, "operator"), now)
+        else:
+            # Like a palm in the air: stop. Any motion gesture held now needs showing afresh.
+            self._disarm(now, "operator_hover")
 
     def _on_shutdown(self, event: ShutdownRequested, now: float) -> None:
         if self._shutdown_s is not None:
