@@ -53,6 +53,7 @@ from gesture_daemon.control.events import (
     ClassifierResult,
     ConfigReloaded,
     DroneStatus,
+    OperatorRequest,
     ShutdownRequested,
     VideoFrameSeen,
 )
@@ -244,6 +245,13 @@ class Daemon:
         self.sim_track: deque[dict[str, Any]] = deque(maxlen=4000)
         self._sim_last_told: tuple[float, float, float] | None = None
         self._exit_code = 0
+        self.console: Any = None
+        if settings.console.enabled:
+            from gesture_daemon.console import Console
+
+            self.console = Console(
+                settings, self.telemetry, self.operator_request, clock=clock, announce=self._announce_console
+            )
 
     # ------------------------------------------------------------------------------ set-up
 
@@ -326,6 +334,14 @@ class Daemon:
             ),
             now,
         )
+
+    def operator_request(self, request: OperatorRequest) -> None:
+        """A person's hover or land from outside gestures (the console): to the pilot like any event."""
+        self.pilot.feed(request, self._clock())
+
+    def _announce_console(self, url: str) -> None:
+        if self._narrator is not None:
+            self._narrator.say(self._clock(), "console", url)
 
     # ------------------------------------------------------------------------------ the tick
 
@@ -527,7 +543,7 @@ class Daemon:
             return False
         restart_needed = [
             name
-            for name in ("drone", "vision", "video", "simulator")
+            for name in ("drone", "vision", "video", "simulator", "console")
             if getattr(new, name) != getattr(self.settings, name)
         ]
         self.settings = new
@@ -699,6 +715,8 @@ class Daemon:
                 tg.create_task(pinger.run(), name="sd_watchdog")
                 tg.create_task(self._scenario_task(), name="scenario")
                 tg.create_task(self._wait_stop(), name="stop")
+                if self.console is not None:
+                    tg.create_task(self.console.run(), name="console")
         except* _Stop:
             pass
         except* Exception as group:

@@ -25,6 +25,11 @@ def register(sub: Any) -> None:
     )
     p.add_argument("--narrate", action="store_true", help="print readable progress and a summary")
     p.add_argument(
+        "--console",
+        action="store_true",
+        help="serve the operator console (console.enabled) and print its address",
+    )
+    p.add_argument(
         "--log-file", type=Path, default=None, help="write the structured logs here instead of stdout"
     )
     p.add_argument("--summary-json", type=Path, default=None, help="write the run summary as JSON here")
@@ -98,6 +103,10 @@ async def _main(
 
 def run(args: argparse.Namespace) -> int:
     settings = load_settings(args.config) if args.config is not None else Settings()
+    if args.console:
+        settings = settings.model_copy(
+            update={"console": settings.console.model_copy(update={"enabled": True})}
+        )
     log_stream: TextIO | None = None
     if args.log_file is not None:
         args.log_file.parent.mkdir(parents=True, exist_ok=True)
