@@ -44,8 +44,8 @@ SUBSCRIPTION_SIZE = 1024
 WRITE_TIMEOUT_S = 10.0
 """A video client that takes longer than this to accept one frame is dropped."""
 
-DETECTION_MAX_FRAMES = 15
-"""A detection is drawn on frames at most this many frame numbers newer than its own."""
+DETECTION_MAX_AGE_S = 1.0
+"""A detection is drawn on frames that arrived at most this long after its own frame, in seconds."""
 
 TOKEN_HEADER = "X-Console-Token"
 
@@ -211,9 +211,9 @@ class Console:
         finally:
             self.telemetry.unsubscribe(sub)
 
-    def _detection_for(self, frame_number: int) -> Any:
+    def _detection_for(self, frame: Any) -> Any:
         c = self._latest_classified
-        if c is None or not 0 <= frame_number - c.frame_number <= DETECTION_MAX_FRAMES:
+        if c is None or abs(frame.arrival_s - c.arrival_s) > DETECTION_MAX_AGE_S:
             return None
         return c.detection
 
@@ -235,7 +235,7 @@ class Console:
                 self._executor,
                 encode_frame,
                 frame.image,
-                self._detection_for(frame.frame_number),
+                self._detection_for(frame),
                 self.config.jpeg_quality,
             )
             next_s = max(next_s + period, started)

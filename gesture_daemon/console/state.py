@@ -54,7 +54,7 @@ class ConsoleState:
         self.detection: Any = None
         self.frames_decoded = 0
         self.frames_classified = 0
-        self.frames_not_decoded = 0
+        self.frames_missing = 0
         self._frame_times: collections.deque[float] = collections.deque(maxlen=256)
         self.dropped_items = 0
 
@@ -81,7 +81,7 @@ class ConsoleState:
         elif kind == "frame":
             n = int(p.frame_number)
             if self.last_frame_number is not None and n > self.last_frame_number + 1:
-                self.frames_not_decoded += n - self.last_frame_number - 1
+                self.frames_missing += n - self.last_frame_number - 1
             self.last_frame_number = n
             self.frames_decoded += 1
             self.last_frame_s = t
@@ -190,7 +190,7 @@ class ConsoleState:
             "frames": {
                 "decoded": self.frames_decoded,
                 "classified": self.frames_classified,
-                "not_decoded": self.frames_not_decoded,
+                "missing": self.frames_missing,
                 "not_classified": max(0, self.frames_decoded - self.frames_classified),
                 "console_dropped": self.dropped_items,
             },

@@ -63,7 +63,7 @@ def test_commands_failsafes_and_frames_in_the_snapshot() -> None:
         "ago_s": 2.0,
     }
     assert snap["last_refused"]["reason"] == "not_flying" and snap["last_refused"]["source"] == "console"
-    assert snap["frames"]["decoded"] == 3 and snap["frames"]["not_decoded"] == 2
+    assert snap["frames"]["decoded"] == 3 and snap["frames"]["missing"] == 2
     assert snap["frames"]["classified"] == 1 and snap["frames"]["not_classified"] == 2
     assert snap["operator_distance_m"] == 1.4 and snap["detection"]["gesture"] == "palm"
     assert snap["video"]["up"] is True and snap["link"]["up"] is False  # no navdata yet

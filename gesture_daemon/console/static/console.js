@@ -63,8 +63,8 @@
     text("link", s.link.up ? "up" : "DOWN" + (s.link.age_s === null ? "" : " (" + s.link.age_s.toFixed(1) + " s)"), s.link.up ? "" : "alarm");
     text("video-health", s.video.up ? "up, " + s.video.fps.toFixed(1) + " frames/s" : "DOWN", s.video.up ? "" : "alarm");
     const f = s.frames;
-    text("frames", f.decoded + " decoded, " + f.classified + " classified, dropped " + f.not_decoded +
-      " undecoded + " + f.not_classified + " unclassified");
+    text("frames", f.decoded + " decoded, " + f.classified + " classified; " + f.missing +
+      " never arrived, " + f.not_classified + " not classified");
   }
 
   async function poll() {
