@@ -44,8 +44,9 @@ SUBSCRIPTION_SIZE = 1024
 WRITE_TIMEOUT_S = 10.0
 """A video client that takes longer than this to accept one frame is dropped."""
 
-DETECTION_MAX_AGE_S = 1.0
-"""A detection is drawn on frames that arrived at most this long after its own frame, in seconds."""
+DETECTION_MAX_AGE_S = 3.0
+"""A detection is drawn on frames that arrived at most this long after its own frame, in seconds
+(the recognizer lags the video by its latency, over a second on a loaded machine)."""
 
 TOKEN_HEADER = "X-Console-Token"
 
