@@ -127,6 +127,8 @@ class Console:
         self.url: str | None = None
         self.clients = 0
         self.frames_encoded = 0
+        self.encode_cpu_s = 0.0
+        """CPU time the encoder thread spent drawing and encoding, in seconds."""
         self.requests_refused = 0
         self._static = _read_static()
         self._latest_frame: Any = None
@@ -232,18 +234,20 @@ class Console:
                 await asyncio.sleep(wait)
             frame = self._latest_frame  # the newest, whatever came while waiting
             started = self._clock()
-            jpeg = await loop.run_in_executor(
-                self._executor,
-                encode_frame,
-                frame.image,
-                self._detection_for(frame),
-                self.config.jpeg_quality,
-            )
+            jpeg = await loop.run_in_executor(self._executor, self._encode, frame, self._detection_for(frame))
             next_s = max(next_s + period, started)
             self.frames_encoded += 1
             self._jpeg = jpeg
             self._seq += 1
             self._wake_clients()
+
+    def _encode(self, frame: Any, detection: Any) -> bytes:
+        """In the console's worker thread: overlay and JPEG, with the thread's CPU time counted."""
+        t0 = time.thread_time()
+        try:
+            return encode_frame(frame.image, detection, self.config.jpeg_quality)
+        finally:
+            self.encode_cpu_s += time.thread_time() - t0
 
     def _wake_clients(self) -> None:
         ev, self._new_jpeg = self._new_jpeg, asyncio.Event()
