@@ -29,7 +29,7 @@ from typing import Any
 from aiohttp import web
 
 from gesture_daemon.config import Settings
-from gesture_daemon.console.overlay import encode_frame
+from gesture_daemon.console.overlay import OverlayError, encode_frame
 from gesture_daemon.console.state import ConsoleState
 from gesture_daemon.control.events import OperatorRequest
 from gesture_daemon.logs import get_logger
@@ -95,7 +95,8 @@ class Console:
     """The operator console. ``await Console(...).run()`` serves until cancelled.
 
     ``request`` is called (on the event loop) with the ``OperatorRequest`` a button asked for.
-    A console that cannot bind its address logs ``console_failed`` and returns: the flight goes on.
+    A console that cannot bind its address logs ``console_failed`` and returns, one whose reader or
+    encoder fails logs ``console_crashed`` and stops: either way the flight goes on.
     """
 
     def __init__(
@@ -167,6 +168,10 @@ class Console:
             async with asyncio.TaskGroup() as tg:
                 tg.create_task(self._read_task(), name="console_reader")
                 tg.create_task(self._encode_task(), name="console_encoder")
+        except* Exception as group:
+            # A viewer's bug must not end the flight: log it, stop the console, fly on.
+            for exc in group.exceptions:
+                self.log.error("console_crashed", error=repr(exc))
         finally:
             self._closing = True
             self._wake_clients()
@@ -234,7 +239,13 @@ class Console:
                 await asyncio.sleep(wait)
             frame = self._latest_frame  # the newest, whatever came while waiting
             started = self._clock()
-            jpeg = await loop.run_in_executor(self._executor, self._encode, frame, self._detection_for(frame))
+            try:
+                jpeg = await loop.run_in_executor(
+                    self._executor, self._encode, frame, self._detection_for(frame)
+                )
+            except OverlayError as err:
+                self.log.warning("console_frame_skipped", frame_number=frame.frame_number, error=str(err))
+                continue
             next_s = max(next_s + period, started)
             self.frames_encoded += 1
             self._jpeg = jpeg

@@ -17,7 +17,7 @@ from gesture_daemon.console.overlay import BOX_BGR
 from gesture_daemon.control import OperatorRequest
 from gesture_daemon.logs import configure_logging
 from gesture_daemon.telemetry import Telemetry
-from tests.console.conftest import BOX, StartConsole, landed_decision, until
+from tests.console.conftest import BOX, StartConsole, frame, landed_decision, until
 
 
 async def read_parts(resp: aiohttp.ClientResponse, n: int) -> list[bytes]:
@@ -204,3 +204,24 @@ async def test_a_console_that_cannot_bind_logs_and_returns() -> None:
     assert not c.started.is_set()
     events = [json.loads(line)["event"] for line in stream.getvalue().splitlines() if line.startswith("{")]
     assert "console_failed" in events
+
+
+async def test_a_bad_frame_is_skipped_and_a_reader_failure_stops_only_the_console() -> None:
+    stream = io.StringIO()
+    configure_logging("info", "json", stream=stream)
+    tel = Telemetry()
+    c = Console(parse_settings({"console": {"enabled": True, "bind": "127.0.0.1:0"}}), tel, lambda _: None)
+    task = asyncio.create_task(c.run())
+    await until(c.started.is_set)
+    assert c.url is not None
+    async with aiohttp.ClientSession() as http, http.get(c.url + "video.mjpg") as resp:
+        await until(lambda: c.clients == 1)
+        grey = frame(1)
+        tel.publish("frame", 1.0, type(grey)(np.zeros((4, 4), np.uint8), 1, 0, 1.0, True))  # not a picture
+        await until(lambda: "console_frame_skipped" in stream.getvalue())
+        tel.publish("frame", 1.1, frame(2))
+        assert len(await read_parts(resp, 1)) == 1  # still serving
+    tel.publish("frame", 2.0, "garbage")  # a payload the reader cannot take
+    await asyncio.wait_for(task, 30)  # run() returns: the daemon's task group is not disturbed
+    events = [json.loads(line)["event"] for line in stream.getvalue().splitlines() if line.startswith("{")]
+    assert "console_crashed" in events and events[-1] == "console_stopped"
