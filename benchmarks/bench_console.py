@@ -9,7 +9,8 @@ polls ``/api/state`` 5 times a second, as the page does). Reports per run:
   process's CPU per second (daemon + simulator, both in this process);
 - frames encoded per second and the classifier latency, to see if the recognizer suffered.
 
-Run by hand: ``.venv/bin/python benchmarks/bench_console.py [--clients 0,1,2] [--seconds 40]``.
+Run by hand: ``.venv/bin/python benchmarks/bench_console.py [--clients 0,1,2] [--seconds 40]
+[--max-frame-age-s 3]``.
 """
 
 from __future__ import annotations
@@ -52,7 +53,7 @@ asyncio.run(main(sys.argv[1]))
 
 
 def _scenario(seconds: float) -> dict[str, Any]:
-    steps: list[dict[str, Any]] = [{"at": 1.0, "gesture": "palm", "hold": 1.8}]
+    steps: list[dict[str, Any]] = [{"at": 1.0, "gesture": "palm", "hold": 6.0}]
     t = 10.0
     while t + 3 < seconds - 4:
         steps.append({"at": t, "gesture": "go", "hold": 1.5})
@@ -61,13 +62,14 @@ def _scenario(seconds: float) -> dict[str, Any]:
     return {"end": seconds, "steps": steps}
 
 
-async def _run(clients: int, seconds: float) -> dict[str, Any]:
+async def _run(clients: int, seconds: float, max_frame_age_s: float | None) -> dict[str, Any]:
     with tempfile.TemporaryDirectory() as tmp:
         settings = parse_settings(
             {
                 "vision": {"cascades_dir": str(ROOT / "cascades")},
                 "pictures": {"dir": tmp},
                 "console": {"enabled": True, "bind": "127.0.0.1:0"},
+                "video": {} if max_frame_age_s is None else {"max_frame_age_s": max_frame_age_s},
             }
         )
         configure_logging("warning", "json", stream=io.StringIO())
@@ -118,9 +120,15 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--clients", default="0,1,2")
     parser.add_argument("--seconds", type=float, default=40.0)
+    parser.add_argument(
+        "--max-frame-age-s",
+        type=float,
+        default=None,
+        help="video.max_frame_age_s (on a loaded machine raise it, or the drone never takes off)",
+    )
     args = parser.parse_args()
     for n in (int(x) for x in args.clients.split(",")):
-        print(asyncio.run(_run(n, args.seconds)), flush=True)
+        print(asyncio.run(_run(n, args.seconds, args.max_frame_age_s)), flush=True)
     return 0
 
 
