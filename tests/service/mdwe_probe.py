@@ -5,7 +5,7 @@ systemd 252 implements ``MemoryDenyWriteExecute=yes`` as a seccomp filter return
 SHM_EXEC. Without systemd as PID 1 we cannot ``systemd-run -p MemoryDenyWriteExecute=yes``, so this
 script installs the same rules itself (a classic BPF program loaded with prctl through ctypes), proves
 they bite, then imports and exercises numpy, OpenCV (cascade detection, JPEG), PyAV (libx264 encode and
-H.264 decode), pydantic and asyncio. It prints one ``ok <step>`` line per step and ``ALL OK`` at the end.
+H.264 decode), pydantic, asyncio and aiohttp (the console's server). It prints one ``ok <step>`` line per step and ``ALL OK`` at the end.
 Run by ``test_memory_deny_write_execute.py`` in a subprocess (the filter cannot be removed once loaded).
 """
 
@@ -167,6 +167,29 @@ def exercise_stack() -> None:
 
     assert asyncio.run(loopback()).startswith(b"AT*REF")
     print("ok asyncio", flush=True)
+
+    async def console_http() -> bytes:  # the operator console's server (aiohttp, its C HTTP parser)
+        import aiohttp
+        from aiohttp import web
+
+        async def page(request: web.Request) -> web.Response:
+            return web.Response(body=jpeg.tobytes(), content_type="image/jpeg")
+
+        app = web.Application()
+        app.router.add_get("/", page)
+        runner = web.AppRunner(app, access_log=None)
+        await runner.setup()
+        site = web.TCPSite(runner, "127.0.0.1", 0)
+        await site.start()
+        port = runner.addresses[0][1]
+        try:
+            async with aiohttp.ClientSession() as http, http.get(f"http://127.0.0.1:{port}/") as resp:
+                return await resp.read()
+        finally:
+            await runner.cleanup()
+
+    assert asyncio.run(console_http()) == jpeg.tobytes()
+    print("ok aiohttp", flush=True)
 
 
 if __name__ == "__main__":

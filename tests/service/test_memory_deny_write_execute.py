@@ -25,7 +25,16 @@ def test_native_stack_runs_with_no_writable_executable_memory() -> None:
     # The filter was shown to refuse W+X memory before anything else ran.
     assert lines[0] == "ok filter_active"
     steps = [line.split()[1] for line in lines if line.startswith("ok ")]
-    assert steps == ["filter_active", "imports", "numpy", "opencv", "x264_encode", "h264_decode", "asyncio"]
+    assert steps == [
+        "filter_active",
+        "imports",
+        "numpy",
+        "opencv",
+        "x264_encode",
+        "h264_decode",
+        "asyncio",
+        "aiohttp",
+    ]
     assert lines[-1] == "ALL OK"
 
 
