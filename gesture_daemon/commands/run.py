@@ -49,6 +49,14 @@ def _with_sim_ports(settings: Settings, ports: Any) -> Settings:
     return settings.model_copy(update={"drone": drone})
 
 
+def with_flags(settings: Settings, args: argparse.Namespace) -> Settings:
+    """The settings with the command line's overrides (``--console``) applied."""
+    if args.console:
+        console = settings.console.model_copy(update={"enabled": True})
+        settings = settings.model_copy(update={"console": console})
+    return settings
+
+
 def _print_summary(summary: dict[str, Any], out: TextIO) -> None:
     frames = summary["frames"]
     lat = summary["latency_ms"]
