@@ -21,7 +21,7 @@ models: $(STAMP)
 	$(BIN)/gesture-daemon fetch-models
 
 run: $(STAMP) models
-	$(BIN)/gesture-daemon run --simulate --scenario scenarios/demo.yaml --config config.yaml --narrate --log-file out/demo-log.jsonl
+	$(BIN)/gesture-daemon run --simulate --scenario scenarios/demo.yaml --config config.yaml --narrate --console --log-file out/demo-log.jsonl
 
 test: $(STAMP) models lint typecheck pytest
 
