@@ -158,8 +158,10 @@ vision:
     curled_deg: 110.0
     # Thumb tip to little-finger base, in palm sizes: the thumb is out beyond it. Default: 1.2.
     thumb_reach: 1.2
-    # Go: the index within this of horizontal, in degrees. Default: 40.0.
-    go_max_tilt_deg: 40.0
+    # Go: the index and the hand within this of horizontal, in degrees. Default: 45.0.
+    go_max_tilt_deg: 45.0
+    # Fist, palm, V, little finger: the hand (wrist to middle base) within this of up, in degrees. Default: 70.0.
+    max_hand_tilt_deg: 70.0
     # Go: where the index points in the drone's unmirrored picture (as the renderer and `evaluate` draw it). Default: picture_left.
     go_points_to: picture_left
     # The picture is mirrored (a selfie webcam); the drone's is not. Default: false.

@@ -199,7 +199,13 @@ class LandmarksConfig(_Model):
         description="Thumb tip to little-finger base, in palm sizes: the thumb is out beyond it.",
     )
     go_max_tilt_deg: float = Field(
-        40.0, ge=5, le=90, description="Go: the index within this of horizontal, in degrees."
+        45.0, ge=5, le=90, description="Go: the index and the hand within this of horizontal, in degrees."
+    )
+    max_hand_tilt_deg: float = Field(
+        70.0,
+        ge=10,
+        le=180,
+        description="Fist, palm, V, little finger: the hand (wrist to middle base) within this of up, in degrees.",
     )
     go_points_to: Literal["picture_right", "picture_left"] = Field(
         "picture_left",

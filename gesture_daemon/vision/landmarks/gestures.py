@@ -22,6 +22,10 @@ Theory of operation
   pattern wins when its score reaches ``min_gesture_score``; otherwise ``none``.
 - ``go`` is the one-finger pattern with the index pointing sideways (within ``go_max_tilt_deg`` of
   horizontal) towards the configured side of the picture; pointing up, it is ``none``.
+- The hand's direction (wrist to the middle finger's base) must be within ``max_hand_tilt_deg`` of
+  up for fist, palm, V and little finger (a hand hanging down by the body is no gesture), and
+  within ``go_max_tilt_deg`` of the pointing side for go, like the index (an upright one-finger hand
+  leaning over is not go).
 - Distance: the ratio of the palm's size in pixels (3D, from the landmark model's points) to its
   size in metres (from the model's world points, which assume an average adult hand scaled to
   ``hand_height_m``) gives the scale ``pixels per metre`` at the hand; ``distance = focal / scale``.
@@ -67,7 +71,8 @@ class RuleConfig:
     curled_deg: float = 110.0
     thumb_reach: float = 1.2
     min_gesture_score: float = 0.6
-    go_max_tilt_deg: float = 40.0
+    go_max_tilt_deg: float = 45.0
+    max_hand_tilt_deg: float = 70.0
     go_points_to: str = "picture_left"
     """``picture_right`` or ``picture_left``: where go's index points in the drone's (unmirrored) picture."""
 
@@ -135,6 +140,16 @@ def index_angle_deg(points: np.ndarray) -> float:
     return math.degrees(math.atan2(float(d[0]), float(-d[1])))
 
 
+def hand_angle_deg(points: np.ndarray) -> float:
+    """Direction of the hand (wrist to the middle finger's base), degrees clockwise from the picture's up."""
+    d = points[9, :2] - points[0, :2]
+    return math.degrees(math.atan2(float(d[0]), float(-d[1])))
+
+
+def _off(angle: float, target: float) -> float:
+    return abs(((angle - target) + 180.0) % 360.0 - 180.0)
+
+
 def read_hand(points: np.ndarray, rules: RuleConfig) -> HandReading:
     """Name the gesture of one hand from its 21 points (frame pixels, with the model's z)."""
     ext = finger_extension(points, rules)
@@ -148,11 +163,14 @@ def read_hand(points: np.ndarray, rules: RuleConfig) -> HandReading:
             e = ext[finger]
             agree.append(e if want else 1.0 - e)
         scores[gesture] = min(agree)
-    # go needs the index sideways, towards the configured side; a raised index is not go
+    # go needs the index (and the hand) sideways, towards the configured side; a raised index is not go
     side = 90.0 if rules.go_points_to == "picture_right" else -90.0
-    tilt = abs(((angle - side) + 180.0) % 360.0 - 180.0)
-    if tilt > rules.go_max_tilt_deg:
+    hand = hand_angle_deg(np.asarray(points, dtype=np.float64))
+    if _off(angle, side) > rules.go_max_tilt_deg or _off(hand, side) > rules.go_max_tilt_deg:
         scores["go"] = 0.0
+    if _off(hand, 0.0) > rules.max_hand_tilt_deg:
+        for upright in ("fist", "palm", "v_shape", "little_finger"):
+            scores[upright] = 0.0
     best = max(scores, key=lambda g: scores[g])
     score = scores[best]
     gesture = best if score >= rules.min_gesture_score else "none"

@@ -64,6 +64,7 @@ def rule_config(config: VisionConfig) -> RuleConfig:
         thumb_reach=lm.thumb_reach,
         min_gesture_score=lm.min_gesture_score,
         go_max_tilt_deg=lm.go_max_tilt_deg,
+        max_hand_tilt_deg=lm.max_hand_tilt_deg,
         go_points_to=lm.go_points_to,
     )
 
