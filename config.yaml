@@ -247,3 +247,14 @@ simulator:
   video_header_size: 64
   # Seed of the simulated scene. Default: 7.
   seed: 7
+
+# Flight recorder.
+record:
+  # Folder for recorded flights, one sub-folder per flight (empty: no recording). A relative path is under the service's state directory when run by systemd. Default: null.
+  dir: null
+  # Cap on the whole folder, in megabytes: old flights are deleted, a full cap stops recording. Default: 2000.0.
+  max_total_mb: 2000.0
+  # Most flights kept; older ones are deleted at start. Default: 20.
+  keep_flights: 20
+  # Items waiting for the writer thread before the newest are dropped. Default: 600.
+  queue_items: 600

@@ -24,6 +24,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "train",
     "detect",
     "evaluate",
+    "replay",
     "install_service",
 )
 

@@ -417,6 +417,30 @@ class SimulatorConfig(_Model):
     seed: int = Field(7, description="Seed of the simulated scene.")
 
 
+class RecordConfig(_Model):
+    """The flight recorder (`run` records each flight when `dir` is set)."""
+
+    dir: Path | None = Field(
+        None,
+        description="Folder for recorded flights, one sub-folder per flight (empty: no recording). "
+        "A relative path is under the service's state directory when run by systemd.",
+    )
+    max_total_mb: float = Field(
+        2000.0,
+        gt=0,
+        description="Cap on the whole folder, in megabytes: old flights are deleted, a full cap stops recording.",
+    )
+    keep_flights: int = Field(
+        20, ge=1, le=10000, description="Most flights kept; older ones are deleted at start."
+    )
+    queue_items: int = Field(
+        600,
+        ge=16,
+        le=100000,
+        description="Items waiting for the writer thread before the newest are dropped.",
+    )
+
+
 class Settings(_Model):
     """The whole configuration file."""
 
@@ -430,6 +454,7 @@ class Settings(_Model):
     leds: LedConfig = Field(default_factory=LedConfig, description="LED feedback.")
     logging: LoggingConfig = Field(default_factory=LoggingConfig, description="Logs.")
     simulator: SimulatorConfig = Field(default_factory=SimulatorConfig, description="Simulator.")
+    record: RecordConfig = Field(default_factory=RecordConfig, description="Flight recorder.")
 
 
 @dataclass(frozen=True)

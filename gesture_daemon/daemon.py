@@ -63,6 +63,7 @@ from gesture_daemon.link.h264 import DecodedFrame, H264Decoder
 from gesture_daemon.link.navdata_link import NavdataLink
 from gesture_daemon.link.video_link import VideoLink
 from gesture_daemon.logs import get_logger
+from gesture_daemon.recorder.recorder import Recorder, record_root
 from gesture_daemon.runmarker import own_marker_path, run_marker
 from gesture_daemon.sdnotify import Notifier, WatchdogPinger
 from gesture_daemon.telemetry import Telemetry
@@ -244,6 +245,12 @@ class Daemon:
         self.sim_track: deque[dict[str, Any]] = deque(maxlen=4000)
         self._sim_last_told: tuple[float, float, float] | None = None
         self._exit_code = 0
+        root = record_root(settings.record)
+        self.recorder = (
+            None
+            if root is None
+            else Recorder(self.telemetry, settings.record, root, clock, settings.model_dump(mode="json"))
+        )
 
     # ------------------------------------------------------------------------------ set-up
 
@@ -288,6 +295,7 @@ class Daemon:
     def _on_navdata(self, nav: Navdata, arrival_s: float) -> None:
         self._latest_nav = nav
         self.telemetry.publish("navdata", arrival_s, (nav, arrival_s))
+        self.telemetry.publish("navdata_raw", arrival_s, (self.navdata.latest_raw, arrival_s))
         demo = nav.demo
         if demo is None:
             status = DroneStatus.from_navdata(nav.state)
@@ -683,6 +691,8 @@ class Daemon:
         self.summary.ended_s = self._clock()
         self.summary.exit_code = self._exit_code
         self.summary.reason = self._stop_reason
+        if self.recorder is not None:
+            await self.recorder.close({"exit_code": self._exit_code, "reason": self._stop_reason})
         self.log.info("daemon_stopped", exit_code=self._exit_code, reason=self._stop_reason)
         return self._exit_code
 
@@ -699,6 +709,8 @@ class Daemon:
                 tg.create_task(pinger.run(), name="sd_watchdog")
                 tg.create_task(self._scenario_task(), name="scenario")
                 tg.create_task(self._wait_stop(), name="stop")
+                if self.recorder is not None:
+                    tg.create_task(self.recorder.run(), name="recorder")
         except* _Stop:
             pass
         except* Exception as group:

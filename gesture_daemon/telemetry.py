@@ -8,6 +8,7 @@ Kinds the daemon publishes (``Item.kind``, with ``Item.payload``):
 
 - ``"pave"``: ``(PaveFrame, arrival_s)``, every video frame as received, before decoding;
 - ``"navdata"``: ``(Navdata, arrival_s)``, every decoded navdata packet;
+- ``"navdata_raw"``: ``(bytes, arrival_s)``, the same packets' bytes as received (for the recorder);
 - ``"frame"``: ``DecodedFrame``, every decoded picture (``.image`` BGR, ``.frame_number``);
 - ``"classified"``: ``Classified`` (``vision.pipeline``), every recognizer result;
 - ``"event"``: ``(name, fields)``, every structured pilot event (command accepted/refused, state
@@ -86,7 +87,10 @@ class Telemetry:
 
     def subscribe(self, kinds: Iterable[str], maxsize: int = 64) -> Subscription:
         """A new reader of ``kinds``; call ``unsubscribe`` when done."""
-        sub = Subscription(kinds, maxsize)
+        return self.attach(Subscription(kinds, maxsize))
+
+    def attach(self, sub: Subscription) -> Subscription:
+        """Feed an existing subscription (a subclass whose ``offer`` must never block: the recorder's)."""
         self._subs.append(sub)
         self._wanted.update(sub.kinds)
         return sub

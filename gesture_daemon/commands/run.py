@@ -28,6 +28,9 @@ def register(sub: Any) -> None:
         "--log-file", type=Path, default=None, help="write the structured logs here instead of stdout"
     )
     p.add_argument("--summary-json", type=Path, default=None, help="write the run summary as JSON here")
+    from gesture_daemon.sim.camera_source import add_camera_arguments
+
+    add_camera_arguments(p)  # with --simulate
     p.set_defaults(func=run)
 
 
@@ -79,12 +82,17 @@ async def _main(
     simulate = args.simulate or settings.drone.host == "sim"
     if args.scenario is not None and not simulate:
         raise UserInputError("--scenario needs --simulate (or drone.host: sim)")
+    if getattr(args, "camera", None) is not None and not simulate:
+        raise UserInputError("--camera needs --simulate (or drone.host: sim)")
+    camera = None
     if simulate:
+        from gesture_daemon.sim.camera_source import camera_from_args
         from gesture_daemon.sim.scenario import load_scenario
         from gesture_daemon.sim.simulator import SimPorts, Simulator
 
         scenario = load_scenario(args.scenario) if args.scenario is not None else None
-        simulator = Simulator(settings, scenario, SimPorts.free())
+        camera = camera_from_args(args)
+        simulator = Simulator(settings, scenario, SimPorts.free(), camera_factory=camera)
         await simulator.start()
         settings = _with_sim_ports(settings, simulator.ports)
     try:
@@ -94,6 +102,8 @@ async def _main(
     finally:
         if simulator is not None:
             await simulator.stop()
+        if camera is not None:
+            camera.close()
 
 
 def run(args: argparse.Namespace) -> int:

@@ -6,7 +6,9 @@ SIGINT/SIGTERM handled. Must not: hold any simulator logic.
 By default it binds ``simulator.bind`` (127.0.0.1) on the drone's real ports (AT 5556/udp, navdata
 5554/udp, video 5555/tcp, control 5559/tcp, or the ``drone.*_port`` values of the config file);
 ``--ports`` overrides them (0 picks a free port). With ``--scenario``, it plays the scenario; with
-``--exit-at-end`` as well, it stops when the scenario ends.
+``--exit-at-end`` as well, it stops when the scenario ends. With ``--camera SOURCE`` the front camera
+shows a webcam, a video file or a folder of images (``sim.camera_source``) instead of the rendered
+operator.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from typing import Any
 
 from gesture_daemon.config import Settings, load_settings
 from gesture_daemon.logs import configure_logging, get_logger
+from gesture_daemon.sim.camera_source import SharedCamera, add_camera_arguments, camera_from_args
 from gesture_daemon.sim.scenario import Scenario, load_scenario
 from gesture_daemon.sim.simulator import SimPorts, Simulator
 
@@ -34,6 +37,7 @@ def register(sub: Any) -> None:
         help="ports to bind (default: the drone's real ports 5556,5554,5555,5559; 0 = any free port)",
     )
     p.add_argument("--exit-at-end", action="store_true", help="stop when the scenario ends")
+    add_camera_arguments(p)
     p.set_defaults(func=run)
 
 
@@ -46,10 +50,14 @@ def _settings(args: argparse.Namespace) -> Settings:
 
 
 async def _main(
-    settings: Settings, scenario: Scenario | None, ports: SimPorts | None, exit_at_end: bool
+    settings: Settings,
+    scenario: Scenario | None,
+    ports: SimPorts | None,
+    exit_at_end: bool,
+    camera: SharedCamera | None = None,
 ) -> int:
     log = get_logger("simulate")
-    sim = Simulator(settings, scenario, ports)
+    sim = Simulator(settings, scenario, ports, camera_factory=camera)
     await sim.start()
     stop = asyncio.Event()
     loop = asyncio.get_running_loop()
@@ -73,5 +81,10 @@ def run(args: argparse.Namespace) -> int:
     settings = _settings(args)
     scenario = load_scenario(args.scenario) if args.scenario else None
     ports = SimPorts.parse(args.ports) if args.ports else None
+    camera = camera_from_args(args)
     configure_logging(settings.logging.level, settings.logging.format)  # only once the input is good
-    return asyncio.run(_main(settings, scenario, ports, args.exit_at_end))
+    try:
+        return asyncio.run(_main(settings, scenario, ports, args.exit_at_end, camera))
+    finally:
+        if camera is not None:
+            camera.close()

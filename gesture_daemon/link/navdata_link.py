@@ -154,6 +154,8 @@ class NavdataLink:
         self._bootstrap_started_s: float | None = None
         self._bootstrapped = False
         self.latest: Navdata | None = None
+        self.latest_raw = b""
+        """The bytes of ``latest`` as received (the flight recorder keeps them)."""
         self.last_rx_s: float | None = None
         self.link_up = False
         self.received = 0
@@ -346,6 +348,7 @@ class NavdataLink:
             self.out_of_order += 1
             log.debug("navdata_out_of_order", sequence=nav.sequence, last=self._sequence.last)
             return
+        self.latest_raw = bytes(data)
         self._accept(nav, now, com_watchdog)
 
     def _accept(self, nav: Navdata, now: float, com_watchdog: bool) -> None:

@@ -1,0 +1,201 @@
+"""The daemon's flight recorder: what telemetry publishes, handed to the writer thread.
+
+Owns: ``Recorder``, which (when ``record.dir`` is set) prunes old flights, opens a new flight
+folder, and attaches a ``telemetry`` subscription whose ``offer`` turns each published item into a
+writer item and queues it without waiting; and ``close``, which finishes the flight. Must not:
+write files on the event loop (the writer thread does), decide anything, or stop the flight: a
+failure stops only the recording, with one warning (``record_stopped``).
+
+Recorded kinds: ``pave`` (the H.264 as received; after a dropped frame, nothing until the next
+IDR), ``navdata_raw`` (every packet's bytes), ``event`` (every pilot event) and ``decision`` (a
+tick's decision when what it asks of the drone changes: phase, failsafe, REF bits, motion, gesture,
+command). The subscription lives from ``run`` until ``close``, so the landing after a stop request
+(which happens after the daemon's product tasks have ended) is recorded too.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import os
+from collections.abc import Callable
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+from gesture_daemon.config import RecordConfig
+from gesture_daemon.logs import get_logger
+from gesture_daemon.recorder.retention import prune
+from gesture_daemon.recorder.writer import EventItem, FlightWriter, NavdataItem, VideoItem, WriterThread
+from gesture_daemon.telemetry import Item, Subscription, Telemetry
+
+KINDS = ("pave", "navdata_raw", "event", "decision")
+CLOSE_WAIT_S = 10.0
+"""How long ``close`` waits for the writer thread to finish the files."""
+
+
+def record_root(config: RecordConfig) -> Path | None:
+    """``record.dir``, a relative one under systemd's ``$STATE_DIRECTORY`` (None: not recording)."""
+    if config.dir is None or str(config.dir) == "":
+        return None
+    folder = config.dir
+    state = os.environ.get("STATE_DIRECTORY")
+    if not folder.is_absolute() and state:
+        folder = Path(state.split(":")[0]) / folder
+    return folder
+
+
+def decision_record(decision: Any) -> dict[str, Any]:
+    """The parts of a ``Decision`` worth keeping (what the drone is asked to do, and why)."""
+    motion = decision.motion
+    return {
+        "ready": decision.ready,
+        "phase": str(decision.phase),
+        "failsafe": str(decision.failsafe),
+        "failsafe_rules": list(decision.failsafe_rules),
+        "takeoff_bit": decision.takeoff_bit,
+        "emergency_bit": decision.emergency_bit,
+        "motion": None if motion is None else [round(float(v), 3) for v in motion],
+        "gesture": decision.gesture,
+        "active_command": None if decision.active_command is None else str(decision.active_command),
+        "last_command": None if decision.last_command is None else str(decision.last_command),
+        "shutting_down": decision.shutting_down,
+    }
+
+
+class _Sink(Subscription):
+    """A subscription that queues straight into the writer thread (``offer`` never blocks)."""
+
+    def __init__(self, owner: Recorder) -> None:
+        super().__init__(KINDS, 1)
+        self._owner = owner
+
+    def offer(self, item: Item) -> None:
+        self._owner.offer(item)
+
+
+class Recorder:
+    """Records one flight while the daemon runs (``run`` in the product group, ``close`` at the end)."""
+
+    def __init__(
+        self,
+        telemetry: Telemetry,
+        config: RecordConfig,
+        root: Path,
+        clock: Callable[[], float],
+        settings: dict[str, Any] | None = None,
+    ) -> None:
+        self.telemetry = telemetry
+        self.settings = settings
+        self.config = config
+        self.root = root
+        self._clock = clock
+        self.log = get_logger("recorder")
+        self.folder: Path | None = None
+        self._thread: WriterThread | None = None
+        self._sink: _Sink | None = None
+        self._need_idr = True
+        self._last_decision: dict[str, Any] | None = None
+        self._warned = False
+        self.video_dropped = 0
+
+    # -- on the loop: never blocks --------------------------------------------------------
+
+    def offer(self, item: Item) -> None:
+        thread = self._thread
+        if thread is None:
+            return
+        if thread.stopped is not None:
+            self._warn_stopped(thread.stopped)
+            return
+        if item.kind == "pave":
+            frame, arrival = item.payload
+            if self._need_idr and not frame.header.keyframe:
+                self.video_dropped += 1
+                return
+            self._need_idr = not thread.offer(VideoItem(frame, arrival))
+            if self._need_idr:
+                self.video_dropped += 1
+        elif item.kind == "navdata_raw":
+            data, arrival = item.payload
+            thread.offer(NavdataItem(data, arrival))
+        elif item.kind == "event":
+            name, fields = item.payload
+            thread.offer(EventItem({**fields, "t_s": item.t_s, "kind": "event", "event": name}))
+        elif item.kind == "decision":
+            record = decision_record(item.payload)
+            if record != self._last_decision:
+                self._last_decision = record
+                thread.offer(EventItem({"t_s": item.t_s, "kind": "decision", **record}))
+
+    def _warn_stopped(self, reason: str) -> None:
+        if self._warned:
+            return
+        self._warned = True
+        self.log.warning("record_stopped", reason=reason, folder=str(self.folder))
+
+    # -- the task -------------------------------------------------------------------------
+
+    async def run(self) -> None:
+        """Prune, open the flight folder (in a thread), and record until ``close``."""
+        loop = asyncio.get_running_loop()
+        cap = int(self.config.max_total_mb * 1024 * 1024)
+        started = datetime.now(UTC).strftime("%Y%m%dT%H%M%SZ")
+        t0 = self._clock()
+
+        def open_flight() -> tuple[FlightWriter, list[str]]:
+            self.root.mkdir(parents=True, exist_ok=True)
+            pruned = prune(self.root, self.config.keep_flights, cap)
+            folder = self.root / started
+            n = 1
+            while folder.exists():
+                n += 1
+                folder = self.root / f"{started}-{n}"
+            return FlightWriter(
+                folder, max(0, cap - pruned.used_bytes), t0, {"settings": self.settings}
+            ), pruned.deleted
+
+        try:
+            writer, deleted = await loop.run_in_executor(None, open_flight)
+        except OSError as err:
+            self._warned = True
+            self.log.warning("record_stopped", reason=f"cannot open: {err!r}", folder=str(self.root))
+            return
+        self.folder = writer.folder
+        self._thread = WriterThread(writer, self.config.queue_items)
+        self._sink = _Sink(self)
+        self.telemetry.attach(self._sink)
+        self.log.info(
+            "record_started",
+            folder=str(writer.folder),
+            budget_mb=round(writer.budget_bytes / 2**20, 1),
+            deleted=deleted,
+        )
+        while True:  # only to report a stop that happened while nothing was published
+            await asyncio.sleep(1.0)
+            if self._thread.stopped is not None:
+                self._warn_stopped(self._thread.stopped)
+
+    async def close(self, extra: dict[str, Any] | None = None) -> Path | None:
+        """Stop recording, let the thread finish the files, and return the flight folder."""
+        if self._sink is not None:
+            self.telemetry.unsubscribe(self._sink)
+        thread = self._thread
+        if thread is None:
+            return self.folder
+        self._thread = None
+        thread.close({**(extra or {}), "video_frames_dropped": self.video_dropped})
+        with contextlib.suppress(Exception):
+            await asyncio.get_running_loop().run_in_executor(None, thread.done.wait, CLOSE_WAIT_S)
+        if thread.stopped is not None:
+            self._warn_stopped(thread.stopped)
+        self.log.info(
+            "record_finished",
+            folder=str(self.folder),
+            video_frames=thread.writer.video_frames,
+            navdata_packets=thread.writer.navdata_packets,
+            events=thread.writer.events,
+            megabytes=round(thread.writer.written_bytes / 2**20, 2),
+            dropped_items=thread.dropped,
+        )
+        return self.folder
