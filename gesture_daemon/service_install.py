@@ -113,10 +113,17 @@ _CASCADES_DIR = re.compile(
 )
 
 
+_RECORD_DIR = re.compile(r"^(?P<lead>record:\n(?:[ \t]+#[^\n]*\n)*[ \t]+dir:[ \t]*)null[ \t]*$", re.M)
+SERVICE_RECORD_DIR = "flights"
+"""``record.dir`` of the installed service: relative, so under the unit's state directory."""
+
+
 def render_config(source_text: str, layout: Layout) -> str:
     """The config the service gets: the checkout's ``config.yaml`` with a relative
-    ``vision.cascades_dir`` pointed at the installed cascades. Pictures stay relative: the unit's
-    ``WorkingDirectory`` is the state directory, so they land in ``/var/lib/gesture-daemon``."""
+    ``vision.cascades_dir`` pointed at the installed cascades, and the flight recorder on
+    (``record.dir: flights``, when the checkout leaves it empty). Pictures and flights stay
+    relative: the unit's ``WorkingDirectory`` is the state directory, so they land in
+    ``/var/lib/gesture-daemon``."""
     import yaml
 
     def absolute(match: re.Match[str]) -> str:
@@ -126,6 +133,7 @@ def render_config(source_text: str, layout: Layout) -> str:
         return f"{match.group('lead')}{value}{match.group('tail')}"
 
     text = _CASCADES_DIR.sub(absolute, source_text, count=1)
+    text = _RECORD_DIR.sub(lambda m: f"{m.group('lead')}{SERVICE_RECORD_DIR}", text, count=1)
     try:
         parse_settings(yaml.safe_load(text), "config.yaml")
     except (ConfigError, yaml.YAMLError) as err:

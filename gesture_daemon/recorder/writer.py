@@ -207,13 +207,14 @@ class WriterThread:
         self.stopped: str | None = None
         """Why recording stopped early (None while it runs, or after a clean close)."""
         self.done = threading.Event()
+        self._closing = threading.Event()
         self._extra: dict[str, Any] = {}
         self._thread = threading.Thread(target=self._run, name="flight-recorder", daemon=True)
         self._thread.start()
 
     def offer(self, item: VideoItem | NavdataItem | EventItem) -> bool:
         """Queue ``item``; False (and counted) when the queue is full or recording has stopped."""
-        if self.stopped is not None or self.done.is_set():
+        if self.stopped is not None or self._closing.is_set():
             return False
         try:
             self._queue.put_nowait(item)
@@ -225,19 +226,19 @@ class WriterThread:
     def close(self, extra: dict[str, Any] | None = None) -> None:
         """Ask the thread to finish the queue and close the files (does not wait: see ``done``)."""
         self._extra = dict(extra or {})
-        while True:
-            try:
-                self._queue.put_nowait(STOP)
-                return
-            except queue.Full:
-                with contextlib.suppress(queue.Empty):
-                    self._queue.get_nowait()  # drop the oldest to make room for the stop
-                    self.dropped += 1
+        self._closing.set()
+        with contextlib.suppress(queue.Full):
+            self._queue.put_nowait(STOP)  # wakes the thread at once; when full, it sees _closing
 
     def _run(self) -> None:
         try:
             while True:
-                item = self._queue.get()
+                try:
+                    item = self._queue.get(timeout=0.2)
+                except queue.Empty:
+                    if self._closing.is_set():
+                        break
+                    continue
                 if item is STOP:
                     break
                 if self.stopped is not None:

@@ -142,6 +142,7 @@ class VideoFileSource(CameraSource):
         self._frames: Iterator[tuple[float, Image]] | None = None
         self._offset_s = 0.0  # added to the file's times after each loop
         self._last_time_s = 0.0
+        self._step_s = 1.0 / 30.0  # the file's frame interval, learnt while reading it
         self._current: Image | None = None
         self._pending: tuple[float, Image] | None = None
         self._ended = False
@@ -177,6 +178,8 @@ class VideoFileSource(CameraSource):
             return None
         except Exception:  # a damaged tail ends the file like its end would
             return None
+        if t > self._last_time_s:
+            self._step_s = t - self._last_time_s
         self._last_time_s = t
         return self._offset_s + t, image
 
@@ -188,7 +191,8 @@ class VideoFileSource(CameraSource):
                     if not self.loop:
                         self._ended = True
                         break
-                    self._offset_s += self._last_time_s + 1.0 / 30.0
+                    self._offset_s += self._last_time_s + self._step_s
+                    self._last_time_s = 0.0
                     self._open()
                     continue
             t, image = self._pending

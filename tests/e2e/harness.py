@@ -79,12 +79,13 @@ async def fly(
     during: Callable[[Simulator, Daemon], Awaitable[None]] | None = None,
     timeout_s: float = 120.0,
     daemon_class: type[Daemon] = Daemon,
+    camera_factory: Callable[[int, int], Any] | None = None,
 ) -> Flight:
     """Fly ``scenario`` with the daemon; return when the daemon exits (or fail after ``timeout_s``)."""
     settings = settings or settings_for(tmp_path)
     stream = io.StringIO()
     configure_logging("info", "json", stream=stream)
-    sim = Simulator(settings, parse_scenario(scenario), SimPorts.free())
+    sim = Simulator(settings, parse_scenario(scenario), SimPorts.free(), camera_factory=camera_factory)
     await sim.start()
     samples: list[dict[str, Any]] = []
     try:

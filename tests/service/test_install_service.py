@@ -71,6 +71,8 @@ def test_install_then_uninstall_a_real_venv(tmp_path: Path) -> None:
     # The config is valid and finds the installed cascades.
     assert layout.config.read_text() == expected_config(prefix)
     assert load_settings(layout.config).vision.cascades_dir == layout.cascades
+    # The service records its flights under its state directory (a relative record.dir).
+    assert load_settings(layout.config).record.dir == Path("flights")
     assert "systemctl daemon-reload" in proc.stdout
     assert "systemctl enable --now gesture-daemon" in proc.stdout
     # With the real executable in place, systemd accepts the installed unit as it is.
