@@ -1,7 +1,7 @@
 """The daemon's flight recorder: what telemetry publishes, handed to the writer thread.
 
-Owns: ``Recorder``, which (when ``record.dir`` is set) prunes old flights, opens a new flight
-folder, and attaches a ``telemetry`` subscription whose ``offer`` turns each published item into a
+Owns: ``Recorder``, which (when ``record.dir`` is set) starts the writer thread (which prunes old
+flights and opens a new flight folder) and attaches a ``telemetry`` subscription whose ``offer`` turns each published item into a
 writer item and queues it without waiting; and ``close``, which finishes the flight. Must not:
 write files on the event loop (the writer thread does), decide anything, or stop the flight: a
 failure stops only the recording, with one warning (``record_stopped``).
@@ -94,10 +94,11 @@ class Recorder:
         self.folder: Path | None = None
         self._thread: WriterThread | None = None
         self._sink: _Sink | None = None
-        self._need_idr = True
+        self._need_idr = False  # the writer itself starts the MP4 at the first IDR
         self._last_decision: dict[str, Any] | None = None
         self._warned = False
         self.video_dropped = 0
+        self.deleted: list[str] = []
 
     # -- on the loop: never blocks --------------------------------------------------------
 
@@ -132,49 +133,46 @@ class Recorder:
         if self._warned:
             return
         self._warned = True
-        self.log.warning("record_stopped", reason=reason, folder=str(self.folder))
+        self.log.warning("record_stopped", reason=reason, folder=str(self.folder or self.root))
 
     # -- the task -------------------------------------------------------------------------
 
     async def run(self) -> None:
-        """Prune, open the flight folder (in a thread), and record until ``close``."""
-        loop = asyncio.get_running_loop()
+        """Start the writer thread (it prunes and opens the flight folder) and record until ``close``."""
         cap = int(self.config.max_total_mb * 1024 * 1024)
         started = datetime.now(UTC).strftime("%Y%m%dT%H%M%SZ")
         t0 = self._clock()
+        root, keep, settings = self.root, self.config.keep_flights, self.settings
 
-        def open_flight() -> tuple[FlightWriter, list[str]]:
-            self.root.mkdir(parents=True, exist_ok=True)
-            pruned = prune(self.root, self.config.keep_flights, cap)
-            folder = self.root / started
+        def open_flight() -> FlightWriter:  # in the writer thread
+            root.mkdir(parents=True, exist_ok=True)
+            pruned = prune(root, keep, cap)
+            folder = root / started
             n = 1
             while folder.exists():
                 n += 1
-                folder = self.root / f"{started}-{n}"
-            return FlightWriter(
-                folder, max(0, cap - pruned.used_bytes), t0, {"settings": self.settings}
-            ), pruned.deleted
+                folder = root / f"{started}-{n}"
+            writer = FlightWriter(folder, max(0, cap - pruned.used_bytes), t0, {"settings": settings})
+            self.deleted = pruned.deleted
+            return writer
 
-        try:
-            writer, deleted = await loop.run_in_executor(None, open_flight)
-        except OSError as err:
-            self._warned = True
-            self.log.warning("record_stopped", reason=f"cannot open: {err!r}", folder=str(self.root))
-            return
-        self.folder = writer.folder
-        self._thread = WriterThread(writer, self.config.queue_items)
+        self._thread = thread = WriterThread(open_flight, self.config.queue_items)
         self._sink = _Sink(self)
-        self.telemetry.attach(self._sink)
-        self.log.info(
-            "record_started",
-            folder=str(writer.folder),
-            budget_mb=round(writer.budget_bytes / 2**20, 1),
-            deleted=deleted,
-        )
+        self.telemetry.attach(self._sink)  # from now on nothing published is missed
+        loop = asyncio.get_running_loop()
+        await loop.run_in_executor(None, thread.opened.wait, 30.0)
+        if thread.writer is not None:
+            self.folder = thread.writer.folder
+            self.log.info(
+                "record_started",
+                folder=str(self.folder),
+                budget_mb=round(thread.writer.budget_bytes / 2**20, 1),
+                deleted=self.deleted,
+            )
         while True:  # only to report a stop that happened while nothing was published
+            if thread.stopped is not None:
+                self._warn_stopped(thread.stopped)
             await asyncio.sleep(1.0)
-            if self._thread.stopped is not None:
-                self._warn_stopped(self._thread.stopped)
 
     async def close(self, extra: dict[str, Any] | None = None) -> Path | None:
         """Stop recording, let the thread finish the files, and return the flight folder."""
@@ -189,13 +187,16 @@ class Recorder:
             await asyncio.get_running_loop().run_in_executor(None, thread.done.wait, CLOSE_WAIT_S)
         if thread.stopped is not None:
             self._warn_stopped(thread.stopped)
-        self.log.info(
-            "record_finished",
-            folder=str(self.folder),
-            video_frames=thread.writer.video_frames,
-            navdata_packets=thread.writer.navdata_packets,
-            events=thread.writer.events,
-            megabytes=round(thread.writer.written_bytes / 2**20, 2),
-            dropped_items=thread.dropped,
-        )
+        w = thread.writer
+        if w is not None:
+            self.folder = w.folder
+            self.log.info(
+                "record_finished",
+                folder=str(w.folder),
+                video_frames=w.video_frames,
+                navdata_packets=w.navdata_packets,
+                events=w.events,
+                megabytes=round(w.written_bytes / 2**20, 2),
+                dropped_items=thread.dropped,
+            )
         return self.folder

@@ -17,6 +17,7 @@ import json
 import queue
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from fractions import Fraction
@@ -198,10 +199,16 @@ STOP = object()
 
 
 class WriterThread:
-    """A bounded queue drained by one thread into a ``FlightWriter``. ``offer`` never blocks."""
+    """A bounded queue drained by one thread into a ``FlightWriter``. ``offer`` never blocks.
 
-    def __init__(self, writer: FlightWriter, maxsize: int) -> None:
-        self.writer = writer
+    ``opener`` makes the ``FlightWriter`` in the thread (pruning old flights, creating the folder),
+    so nothing touches the disk on the caller's thread; items offered meanwhile wait in the queue.
+    """
+
+    def __init__(self, opener: Callable[[], FlightWriter], maxsize: int) -> None:
+        self._opener = opener
+        self.writer: FlightWriter | None = None
+        self.opened = threading.Event()
         self._queue: queue.Queue[Any] = queue.Queue(maxsize=maxsize)
         self.dropped = 0
         self.stopped: str | None = None
@@ -232,6 +239,12 @@ class WriterThread:
 
     def _run(self) -> None:
         try:
+            self.writer = self._opener()
+        except Exception as err:  # a read-only or full disk, a bad path: no recording, keep flying
+            self.stopped = f"cannot open: {err!r}"
+        finally:
+            self.opened.set()
+        try:
             while True:
                 try:
                     item = self._queue.get(timeout=0.2)
@@ -241,7 +254,7 @@ class WriterThread:
                     continue
                 if item is STOP:
                     break
-                if self.stopped is not None:
+                if self.stopped is not None or self.writer is None:
                     continue
                 try:
                     self.writer.handle(item)
@@ -250,5 +263,8 @@ class WriterThread:
                 except Exception as err:  # ENOSPC, EIO, a PyAV muxing error: stop, keep flying
                     self.stopped = f"error: {err!r}"
         finally:
-            self.writer.close({**self._extra, "stopped_early": self.stopped, "dropped_items": self.dropped})
+            if self.writer is not None:
+                self.writer.close(
+                    {**self._extra, "stopped_early": self.stopped, "dropped_items": self.dropped}
+                )
             self.done.set()

@@ -2,7 +2,8 @@
 
 The daemon flies the simulator (the real recognizer on its video) with ``record.dir`` set; the
 test reads the flight folder back with PyAV and the project's navdata decoder, then replays it
-through the recognizer and the pilot (in-process and through the CLI) and compares the commands.
+through the recognizer and the pilot (in-process and through the CLI) and compares the commands,
+and finally re-flies the recording: its ``video.mp4`` becomes the simulated drone's camera.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import av
 from gesture_daemon.ardrone.navdata import decode_navdata
 from gesture_daemon.recorder.layout import read_flight
 from gesture_daemon.recorder.replay import replay_flight
+from gesture_daemon.sim.camera_source import SharedCamera
 from gesture_daemon.vision.backends import make_recognizer
 from tests.e2e.harness import ROOT, fly, settings_for
 
@@ -105,6 +107,22 @@ async def test_record_a_flight_then_replay_gives_the_same_commands(tmp_path: Pat
     assert replayed["accepted"] == live == replayed["recorded_accepted"]
     with av.open(str(out_video)) as container:
         assert sum(1 for _ in container.decode(video=0)) == len(rec.frames)
+
+    # re-fly the recording: its video.mp4 as the simulated drone's camera (simulate --camera FLIGHT/video.mp4)
+    camera = SharedCamera(str(rec.video))
+    try:
+        again = await fly(
+            tmp_path / "again",
+            {"start_on": "connect", "end": SCENARIO["end"], "steps": [{"at": 0, "gesture": "none"}]},
+            settings=settings_for(tmp_path / "again"),
+            camera_factory=camera,
+        )
+    finally:
+        camera.close()
+    assert again.exit_code == 0
+    refly = again.accepted()
+    assert "takeoff" in refly and "land" in refly, refly
+    assert refly.index("takeoff") < refly.index("land")
 
 
 async def test_a_full_cap_stops_recording_once_and_the_flight_goes_on(tmp_path: Path) -> None:

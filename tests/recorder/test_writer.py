@@ -58,7 +58,7 @@ def _finish(thread: WriterThread) -> None:
 
 def test_writer_round_trip_starts_at_an_idr(tmp_path: Path) -> None:
     frames = _pave_frames(40)
-    thread = WriterThread(FlightWriter(tmp_path / "f", 10 * 2**20, 100.0), maxsize=1000)
+    thread = WriterThread(lambda: FlightWriter(tmp_path / "f", 10 * 2**20, 100.0), maxsize=1000)
     for i, frame in enumerate(frames[3:]):  # joined mid-GOP: P-frames first, then the IDR at 15
         assert thread.offer(VideoItem(frame, 100.0 + i / 30))
     thread.offer(NavdataItem(b"\x88\x77\x66\x55navdata", 100.5))
@@ -78,7 +78,7 @@ def test_enospc_stops_the_recording_with_a_reason(tmp_path: Path) -> None:
     writer = FlightWriter(tmp_path / "f", 10 * 2**20, 0.0)
     writer._events.close()
     writer._events = Path("/dev/full").open("w", encoding="utf-8", buffering=1)  # noqa: SIM115 - a real ENOSPC; the writer closes it
-    thread = WriterThread(writer, maxsize=100)
+    thread = WriterThread(lambda: writer, maxsize=100)
     thread.offer(EventItem({"t_s": 1.0, "kind": "event", "event": "x"}))
     assert thread.done.wait(0.0) is False
     thread.close()
@@ -90,7 +90,7 @@ def test_enospc_stops_the_recording_with_a_reason(tmp_path: Path) -> None:
 
 
 def test_the_budget_stops_the_recording(tmp_path: Path) -> None:
-    thread = WriterThread(FlightWriter(tmp_path / "f", 1000, 0.0), maxsize=100)
+    thread = WriterThread(lambda: FlightWriter(tmp_path / "f", 1000, 0.0), maxsize=100)
     for i in range(50):
         thread.offer(NavdataItem(bytes(100), float(i)))
     _finish(thread)
@@ -100,12 +100,21 @@ def test_the_budget_stops_the_recording(tmp_path: Path) -> None:
 
 def test_a_full_queue_drops_and_counts_instead_of_blocking(tmp_path: Path) -> None:
     writer = FlightWriter(tmp_path / "f", 10 * 2**20, 0.0)
-    thread = WriterThread(writer, maxsize=16)
+    thread = WriterThread(lambda: writer, maxsize=16)
     results = [thread.offer(NavdataItem(bytes(200), float(i))) for i in range(5000)]
     _finish(thread)
     kept = len(list(layout.iter_navdata(tmp_path / "f" / layout.NAVDATA)))
     assert kept == results.count(True)
     assert thread.dropped == results.count(False)
+
+
+def test_a_folder_that_cannot_be_made_stops_the_recording(tmp_path: Path) -> None:
+    (tmp_path / "taken").write_text("a file where the flight folder should go")
+    thread = WriterThread(lambda: FlightWriter(tmp_path / "taken", 2**20, 0.0), maxsize=10)
+    thread.offer(EventItem({"t_s": 0.0, "kind": "event", "event": "x"}))
+    _finish(thread)
+    assert thread.stopped is not None and thread.stopped.startswith("cannot open")
+    assert thread.writer is None
 
 
 def _fake_flight(root: Path, name: str, size: int) -> Path:
