@@ -25,6 +25,11 @@ def main() -> int:
     parser.add_argument("--scenario", type=Path, default=ROOT / "scenarios" / "demo.yaml")
     parser.add_argument("--classify-hz", type=float, default=10.0)
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument(
+        "--compare",
+        action="store_true",
+        help="also fly once without the recorder: command loop p99 off vs on",
+    )
     args = parser.parse_args()
 
     import yaml

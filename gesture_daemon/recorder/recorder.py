@@ -45,6 +45,22 @@ def record_root(config: RecordConfig) -> Path | None:
     return folder
 
 
+SECRET_WORDS = ("token", "secret", "password")
+"""Settings whose key holds one of these words are not written into ``flight.json``."""
+
+
+def scrub(value: Any) -> Any:
+    """``value`` (settings as JSON data) without secrets (the console's token, say)."""
+    if isinstance(value, dict):
+        return {
+            k: ("(not recorded)" if any(w in str(k).lower() for w in SECRET_WORDS) else scrub(v))
+            for k, v in value.items()
+        }
+    if isinstance(value, list):
+        return [scrub(v) for v in value]
+    return value
+
+
 def decision_record(decision: Any) -> dict[str, Any]:
     """The parts of a ``Decision`` worth keeping (what the drone is asked to do, and why)."""
     motion = decision.motion
@@ -86,7 +102,7 @@ class Recorder:
         settings: dict[str, Any] | None = None,
     ) -> None:
         self.telemetry = telemetry
-        self.settings = settings
+        self.settings = None if settings is None else scrub(settings)
         self.config = config
         self.root = root
         self._clock = clock

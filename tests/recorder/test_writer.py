@@ -17,6 +17,7 @@ from gesture_daemon.ardrone.pave import FrameType, PaveFrame, decode_header, enc
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.recorder import layout
 from gesture_daemon.recorder.layout import read_flight
+from gesture_daemon.recorder.recorder import scrub
 from gesture_daemon.recorder.retention import prune
 from gesture_daemon.recorder.writer import EventItem, FlightWriter, NavdataItem, VideoItem, WriterThread
 from gesture_daemon.sim.video_encoder import H264Encoder, mode_for_codec
@@ -137,6 +138,19 @@ def test_prune_deletes_the_oldest_flights_and_nothing_else(tmp_path: Path) -> No
     pruned = prune(tmp_path, keep_flights=20, max_total_bytes=200_000)  # 75 % of 200 kB: one 100 kB flight
     assert pruned.deleted == ["20260101T000003Z"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["20260101T000004Z", "notes"]
+
+
+def test_secrets_are_not_recorded_with_the_settings() -> None:
+    data = {
+        "console": {"token": "abc", "bind": "0.0.0.0:8080"},
+        "list": [{"password": "x"}],
+        "drone": {"host": "h"},
+    }
+    assert scrub(data) == {
+        "console": {"token": "(not recorded)", "bind": "0.0.0.0:8080"},
+        "list": [{"password": "(not recorded)"}],
+        "drone": {"host": "h"},
+    }
 
 
 def test_reading_something_that_is_not_a_flight_names_it(tmp_path: Path) -> None:
