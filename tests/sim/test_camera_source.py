@@ -144,3 +144,16 @@ def test_simulate_refuses_a_bad_camera_with_a_clear_message(tmp_path: Path) -> N
     )
     assert proc.returncode == 2
     assert "--camera" in proc.stderr and "no such file" in proc.stderr
+
+
+def test_run_takes_a_camera_only_with_the_simulator(tmp_path: Path) -> None:
+    clip = _video(tmp_path / "clip.mp4", [10, 20])
+    proc = subprocess.run(
+        [sys.executable, "-m", "gesture_daemon.cli", "run", "--camera", str(clip)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert proc.returncode == 2
+    assert "--camera needs --simulate" in proc.stderr
