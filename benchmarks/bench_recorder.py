@@ -101,6 +101,18 @@ def main() -> int:
         print(
             f"commands         replay {result.accepted}; flight {flight.accepted_commands()} (same: {same})"
         )
+        if args.compare:
+            config["record"]["dir"] = None
+            (folder / "config.yaml").write_text(yaml.safe_dump(config))
+            off = folder / "summary-off.json"
+            cmd = [str(off) if a == str(summary) else a for a in proc.args]
+            code = subprocess.run(cmd, check=False, cwd=ROOT).returncode
+            if code != 0:
+                print(f"the flight without the recorder failed (exit {code})")
+            else:
+                p99_off = json.loads(off.read_text())["command_loop"]["period_p99_ms"]
+                p99_on = run["command_loop"]["period_p99_ms"]
+                print(f"command loop     period p99 {p99_off} ms without the recorder, {p99_on} ms with it")
     return 0
 
 
