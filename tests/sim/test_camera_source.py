@@ -157,3 +157,38 @@ def test_run_takes_a_camera_only_with_the_simulator(tmp_path: Path) -> None:
     )
     assert proc.returncode == 2
     assert "--camera needs --simulate" in proc.stderr
+
+
+async def test_the_simulator_streams_the_camera_source_over_h264_pave(tmp_path: Path) -> None:
+    """``simulate --camera``: the source's pictures come out of the simulator's real video port."""
+    from gesture_daemon.config import Settings
+    from gesture_daemon.sim.simulator import SimPorts, Simulator
+    from tests.sim.client import VideoClient
+
+    folder = tmp_path / "pictures"
+    folder.mkdir()
+    picture = np.zeros((480, 640, 3), dtype=np.uint8)
+    picture[:, :320] = (0, 0, 255)  # left half red, right half green (BGR)
+    picture[:, 320:] = (0, 255, 0)
+    cv2.imwrite(str(folder / "a.png"), picture)
+    camera = SharedCamera(str(folder))
+    sim = Simulator(Settings(), None, SimPorts.free(), camera_factory=camera)
+    await sim.start()
+    video = VideoClient()
+    try:
+        await video.connect(sim.ports.video)
+        frames = await video.read_frames(20, timeout_s=60.0)
+        assert all(f.header.display_width == 640 and f.header.display_height == 360 for f in frames)
+        pictures = video.decode(frames)
+        assert pictures, "no decodable picture"
+        last = pictures[-1][:360].astype(np.int16)
+        # letterboxed 4:3 in 16:9: black bars, then the red and green halves where they belong
+        assert last[:, :40].max() < 40 and last[:, -40:].max() < 40
+        red, green = last[180, 200], last[180, 440]
+        assert red[2] > 180 and red[1] < 80, red
+        assert green[1] > 180 and green[2] < 80, green
+    finally:
+        if video.writer is not None:
+            video.writer.close()
+        await sim.stop()
+        camera.close()
