@@ -28,7 +28,7 @@ def register(sub: Any) -> None:
         "--log-file", type=Path, default=None, help="write the structured logs here instead of stdout"
     )
     p.add_argument("--summary-json", type=Path, default=None, help="write the run summary as JSON here")
-    from gesture_daemon.sim.camera_source import add_camera_arguments
+    from gesture_daemon.sim.camera_args import add_camera_arguments
 
     add_camera_arguments(p)  # with --simulate
     p.set_defaults(func=run)
@@ -86,7 +86,7 @@ async def _main(
         raise UserInputError("--camera needs --simulate (or drone.host: sim)")
     camera = None
     if simulate:
-        from gesture_daemon.sim.camera_source import camera_from_args
+        from gesture_daemon.sim.camera_args import camera_from_args
         from gesture_daemon.sim.scenario import load_scenario
         from gesture_daemon.sim.simulator import SimPorts, Simulator
 

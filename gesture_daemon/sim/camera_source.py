@@ -36,10 +36,9 @@ import numpy as np
 import numpy.typing as npt
 
 from gesture_daemon.errors import UserInputError
+from gesture_daemon.sim.camera_args import DEFAULT_RATE_HZ
 
 IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".bmp")
-DEFAULT_RATE_HZ = 10.0
-"""Images per second shown from a folder, unless told otherwise."""
 
 Image = npt.NDArray[np.uint8]
 
@@ -305,33 +304,3 @@ class SharedCamera:
             for source in self._sources.values():
                 source.close()
             self._sources.clear()
-
-
-def add_camera_arguments(parser: Any) -> None:
-    """``--camera``, ``--camera-fps`` and ``--camera-loop`` (for ``simulate`` and ``run --simulate``)."""
-    parser.add_argument(
-        "--camera",
-        metavar="SOURCE",
-        default=None,
-        help="the simulated drone's front camera shows this instead of the rendered operator: "
-        "/dev/videoN (a webcam), a video file, or a folder of images",
-    )
-    parser.add_argument(
-        "--camera-fps",
-        type=float,
-        default=DEFAULT_RATE_HZ,
-        metavar="HZ",
-        help=f"with a folder of images: images per second (default {DEFAULT_RATE_HZ:g})",
-    )
-    parser.add_argument(
-        "--camera-loop",
-        action="store_true",
-        help="with a file or folder: start again at the end (default: hold the last picture)",
-    )
-
-
-def camera_from_args(args: Any) -> SharedCamera | None:
-    """The camera the arguments ask for, opened (a bad source is a ``UserInputError`` now), or None."""
-    if getattr(args, "camera", None) is None:
-        return None
-    return SharedCamera(args.camera, rate_hz=args.camera_fps, loop=args.camera_loop)
