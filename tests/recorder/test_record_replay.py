@@ -23,20 +23,26 @@ from gesture_daemon.sim.camera_source import SharedCamera
 from gesture_daemon.vision.backends import make_recognizer
 from tests.e2e.harness import ROOT, fly, settings_for
 
+VISION = {"min_size_px": 56}
+"""The operator stands 1 m away (hand boxes of 70-85 px), so the search starts at 56 px: the smallest
+scales, most of a sweep's cost, are skipped and a loaded machine's classifiers keep up. Record and
+replay use the same settings (the replay takes them from ``flight.json``)."""
+
 SCENARIO = {
-    "operator_distance_m": 1.7,
-    "end": 16,
+    "start_on": "connect",  # the clock starts with the daemon's first datagram
+    "operator_distance_m": 1.0,
+    "end": 22,
     "steps": [
         {"at": 0, "gesture": "none"},
-        {"at": 2, "gesture": "palm", "hold": 2.5},
-        {"at": 10, "gesture": "fist", "hold": 1.8},
+        {"at": 5, "gesture": "palm", "hold": 2.5},  # take off (and hover)
+        {"at": 14, "gesture": "fist", "hold": 2.0},  # land
     ],
 }
 
 
 async def test_record_a_flight_then_replay_gives_the_same_commands(tmp_path: Path) -> None:
     flights = tmp_path / "flights"
-    settings = settings_for(tmp_path, record={"dir": str(flights)})
+    settings = settings_for(tmp_path, record={"dir": str(flights)}, vision=VISION)
     flight = await fly(tmp_path, SCENARIO, settings=settings)
     assert flight.exit_code == 0
     live = flight.accepted()
@@ -114,7 +120,7 @@ async def test_record_a_flight_then_replay_gives_the_same_commands(tmp_path: Pat
         again = await fly(
             tmp_path / "again",
             {"start_on": "connect", "end": SCENARIO["end"], "steps": [{"at": 0, "gesture": "none"}]},
-            settings=settings_for(tmp_path / "again"),
+            settings=settings_for(tmp_path / "again", vision=VISION),
             camera_factory=camera,
         )
     finally:
@@ -127,7 +133,7 @@ async def test_record_a_flight_then_replay_gives_the_same_commands(tmp_path: Pat
 
 async def test_a_full_cap_stops_recording_once_and_the_flight_goes_on(tmp_path: Path) -> None:
     flights = tmp_path / "flights"
-    settings = settings_for(tmp_path, record={"dir": str(flights), "max_total_mb": 0.1})
+    settings = settings_for(tmp_path, record={"dir": str(flights), "max_total_mb": 0.1}, vision=VISION)
     flight = await fly(tmp_path, SCENARIO, settings=settings)
     assert flight.exit_code == 0
     stopped = flight.events("record_stopped")
