@@ -77,6 +77,8 @@ def test_install_then_uninstall_a_real_venv(tmp_path: Path) -> None:
 
     assert sorted(p.name for p in layout.models.iterdir()) == sorted(MODEL_FILES)
     assert missing_or_corrupt(layout.models) == []
+    # The service records its flights under its state directory (a relative record.dir).
+    assert load_settings(layout.config).record.dir == Path("flights")
     assert "systemctl daemon-reload" in proc.stdout
     assert "systemctl enable --now gesture-daemon" in proc.stdout
     # With the real executable in place, systemd accepts the installed unit as it is.
