@@ -544,8 +544,8 @@ class Daemon:
         raise _Stop(self._stop_reason or "stop")
 
     async def _scenario_task(self) -> None:
-        if self.simulator is None:
-            return
+        if self.simulator is None or getattr(self.simulator, "scenario", None) is None:
+            return  # no scenario: the simulated operator shows nothing and the daemon runs until stopped
         await self.simulator.scenario_done.wait()
         self.log.info("scenario_ended")
         if self._narrator is not None:

@@ -21,7 +21,10 @@ def register(sub: Any) -> None:
         "--simulate", action="store_true", help="start the built-in simulator on loopback and fly it"
     )
     p.add_argument(
-        "--scenario", type=Path, default=None, help="with --simulate: play this scenario, then exit"
+        "--scenario",
+        type=Path,
+        default=None,
+        help="with --simulate: play this scenario, then exit (without one: run until stopped)",
     )
     p.add_argument("--narrate", action="store_true", help="print readable progress and a summary")
     p.add_argument(
