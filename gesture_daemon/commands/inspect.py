@@ -1,7 +1,8 @@
 """``gesture-daemon inspect navdata FILE`` and ``inspect video FILE [--frames DIR]``: look at captures.
 
 Owns: reading raw captures from disk (navdata payloads back to back; a raw TCP video stream),
-rendering navdata packets as JSON (``navdata_json``, also used by ``ctl status``), and the video
+rendering navdata packets as JSON (``navdata_json``, also used by ``ctl status``; decoded float32
+values at their own shortest decimal, never rounded), and the video
 summary (PaVE framing plus H.264 decoding, optional PNG export). Must not: talk to a drone, or
 parse/decode bytes itself (``ardrone/`` and ``link/h264`` do). Logs go to stderr, JSON to stdout.
 """
@@ -12,8 +13,10 @@ import argparse
 import contextlib
 import json
 import math
+import struct
 import sys
 from collections.abc import Iterator
+from decimal import Decimal
 from pathlib import Path
 from typing import Any
 
@@ -55,8 +58,30 @@ def logs_to_stderr(level: str = "warning") -> Iterator[None]:
         structlog.configure(**saved)
 
 
-def _num(x: float, digits: int = 3) -> float | None:
-    return round(float(x), digits) if math.isfinite(x) else None
+def f32_shortest(x: float) -> str:
+    """The shortest decimal text that reads back as the same float32 (what is on the wire, no more)."""
+    packed = struct.pack("<f", x)
+    for digits in range(1, 10):  # 9 significant digits always round-trip a float32
+        text = f"{x:.{digits}g}"
+        if struct.pack("<f", float(text)) == packed:
+            return text
+    return repr(x)
+
+
+def _f32(x: float, scale_exp: int = 0) -> float | None:
+    """A decoded float32, unrounded, optionally scaled by ``10**scale_exp`` exactly (mdeg to deg).
+
+    The JSON number is the float whose shortest repr is the float32's shortest decimal (shifted), so
+    ``0.0585...`` mm/s prints as the float32 says, not as ``0.1``. Non-finite values print as null.
+    """
+    if not math.isfinite(x):
+        return None
+    return float(Decimal(f32_shortest(x)).scaleb(scale_exp))
+
+
+def _scaled_int(value: int, scale_exp: int) -> float:
+    """An integer field scaled exactly by ``10**scale_exp`` (mm to m)."""
+    return float(Decimal(value).scaleb(scale_exp))
 
 
 def _tag_name(tag: int) -> str:
@@ -87,16 +112,17 @@ def navdata_json(nav: Navdata) -> dict[str, Any]:
             "ctrl_minor": d.ctrl_minor,
             "ctrl_minor_name": d.minor_state_name,
             "battery_percent": d.battery_pct,
-            "theta_deg": _num(d.theta_mdeg / 1000.0),
-            "phi_deg": _num(d.phi_mdeg / 1000.0),
-            "psi_deg": _num(d.psi_mdeg / 1000.0),
-            "altitude_m": _num(d.altitude_mm / 1000.0),
-            "vx_mm_s": _num(d.vx_mm_s, 1),
-            "vy_mm_s": _num(d.vy_mm_s, 1),
-            "vz_mm_s": _num(d.vz_mm_s, 1),
+            "theta_deg": _f32(d.theta_mdeg, -3),
+            "phi_deg": _f32(d.phi_mdeg, -3),
+            "psi_deg": _f32(d.psi_mdeg, -3),
+            "altitude_m": _scaled_int(d.altitude_mm, -3),
+            "vx_mm_s": _f32(d.vx_mm_s),
+            "vy_mm_s": _f32(d.vy_mm_s),
+            "vz_mm_s": _f32(d.vz_mm_s),
         }
     if nav.time_s is not None:
-        out["time_s"] = _num(nav.time_s, 6)
+        # whole seconds plus microseconds on the wire: six decimals are exact, nothing is rounded away
+        out["time_s"] = round(nav.time_s, 6) if math.isfinite(nav.time_s) else None
     if nav.altitude is not None:
         out["altitude_raw_mm"] = nav.altitude.altitude_raw
     if nav.wifi is not None:
