@@ -1,4 +1,6 @@
-"""``gesture-daemon synth --out DIR``: write a synthetic training dataset (and optionally a contact sheet).
+"""``gesture-daemon synth --out DIR`` writes a synthetic training dataset; ``--preview FILE.png`` a contact sheet.
+
+Either or both: ``synth --preview sheet.png`` alone only draws the renderer's conditions.
 
 Owns: the command-line options of the dataset writer and turning them into a plan. Must not: hold
 rendering or file-format logic (that is ``gesture_daemon.synth``).
@@ -28,7 +30,9 @@ def register(sub: Any) -> None:
             "Defaults follow the paper's Table 1: 1,390-1,570 positives per gesture and 900 negatives."
         ),
     )
-    p.add_argument("--out", required=True, type=Path, help="output folder")
+    p.add_argument(
+        "--out", type=Path, default=None, help="output folder for the dataset (needed unless only --preview)"
+    )
     p.add_argument(
         "--per-gesture",
         type=int,
@@ -50,7 +54,11 @@ def register(sub: Any) -> None:
     p.add_argument("--format", choices=("jpg", "png"), default="jpg", help="image file format (default jpg)")
     p.add_argument("--jpeg-quality", type=int, default=95, help="JPEG quality 50..100 (default 95)")
     p.add_argument(
-        "--preview", type=Path, default=None, metavar="FILE.png", help="also write a contact sheet"
+        "--preview",
+        type=Path,
+        default=None,
+        metavar="FILE.png",
+        help="write a contact sheet of the renderer's conditions (alone, or besides --out)",
     )
     p.add_argument(
         "--force",
@@ -81,9 +89,7 @@ def run(args: argparse.Namespace) -> int:
         plan_dataset,
         write_dataset,
     )
-    from gesture_daemon.synth.preview import write_contact_sheet
 
-    log = get_logger("synth")
     size = parse_size(args.size)
     conditions = parse_conditions(args.conditions)
     if args.per_gesture is not None and args.per_gesture < 0:
@@ -94,6 +100,11 @@ def run(args: argparse.Namespace) -> int:
         raise UserInputError("--jpeg-quality must be within 50..100")
     if args.workers < 0:
         raise UserInputError("--workers must not be negative")
+    if args.out is None and args.preview is None:
+        raise UserInputError("give --out DIR (a dataset), --preview FILE.png (a contact sheet), or both")
+    if args.out is None:
+        _write_preview(args, size, conditions)
+        return 0
     positives = (
         dict(DEFAULT_POSITIVES) if args.per_gesture is None else dict.fromkeys(GESTURES, args.per_gesture)
     )
@@ -114,7 +125,13 @@ def run(args: argparse.Namespace) -> int:
         f"to {out} in {elapsed:.1f} s"
     )
     if args.preview is not None:
-        write_contact_sheet(args.preview, seed=args.seed, size=size, conditions=conditions)
-        log.info("synth_preview_written", path=str(args.preview))
-        print(f"contact sheet: {args.preview}")
+        _write_preview(args, size, conditions)
     return 0
+
+
+def _write_preview(args: argparse.Namespace, size: tuple[int, int], conditions: Any) -> None:
+    from gesture_daemon.synth.preview import write_contact_sheet
+
+    write_contact_sheet(args.preview, seed=args.seed, size=size, conditions=conditions)
+    get_logger("synth").info("synth_preview_written", path=str(args.preview))
+    print(f"contact sheet: {args.preview}")

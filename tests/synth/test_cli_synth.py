@@ -73,3 +73,21 @@ def test_synth_rejects_bad_options(
     assert rc == 2
     err = capsys.readouterr().err
     assert err.startswith("gesture-daemon synth:") and err.count("\n") == 1
+
+
+def test_synth_preview_alone_writes_only_the_sheet(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    preview = tmp_path / "sheet.png"
+    rc = main(["synth", "--preview", str(preview), "--conditions", "dim-cluttered-far,well_lit-clear-near"])
+    assert rc == 0, capsys.readouterr().err
+    assert f"contact sheet: {preview}" in capsys.readouterr().out
+    sheet = cv2.imread(str(preview))
+    assert sheet is not None and sheet.shape[1] > 2 * 200
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["sheet.png"]  # no dataset written anywhere
+
+
+def test_synth_without_out_or_preview_says_what_to_give(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["synth"]) == 2
+    err = capsys.readouterr().err
+    assert "--out" in err and "--preview" in err and err.count("\n") == 1
