@@ -1,7 +1,10 @@
 """The ``gesture-daemon`` command line: a thin dispatcher over ``gesture_daemon.commands``.
 
 Owns: the top-level parser, turning user errors into one line and exit code 2, and Ctrl-C into
-exit 130. Must not: hold any logic of its own.
+exit 130, and importing lazily: when the command line names a subcommand, only that subcommand's
+module is imported (``ctl land``, the panic button, must not wait for the simulator, numpy or
+OpenCV to load). Without one (``--help``, a typo) every module is imported to list them all.
+Must not: hold any logic of its own, or import a subcommand's module at import time.
 """
 
 from __future__ import annotations
@@ -35,13 +38,24 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The full parser, with every subcommand registered."""
+def _module_for(argv: Sequence[str]) -> str | None:
+    """The one command module the command line names (its first non-option word), if any."""
+    for word in argv:
+        if word.startswith("-"):
+            continue
+        name = word.replace("-", "_")
+        return name if name in COMMAND_MODULES else None
+    return None
+
+
+def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """The parser: with ``argv`` naming a subcommand, only that one is registered; else all of them."""
     parser = _Parser(prog="gesture-daemon", description="Fly an AR.Drone 2.0 by hand gestures.")
     parser.add_argument("--version", action="version", version=f"gesture-daemon {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
-    for name in COMMAND_MODULES:
+    only = _module_for(argv) if argv is not None else None
+    for name in (only,) if only is not None else COMMAND_MODULES:
         try:
             module = importlib.import_module(f"gesture_daemon.commands.{name}")
         except ModuleNotFoundError as err:
@@ -54,8 +68,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the console script."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    words = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser(words)
+    args = parser.parse_args(words)
     try:
         return int(args.func(args) or 0)
     except UserInputError as err:
