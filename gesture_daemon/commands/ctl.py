@@ -9,7 +9,9 @@ gesture-daemon flies that drone (``runmarker``; ``--force`` overrides, and ``lan
 transport logic (``link/``).
 
 ``land`` is the panic button: it sends the land REF from the very first tick, whether or not
-navdata ever arrives, for its whole timeout, and only then says it could not confirm.
+navdata ever arrives, for its whole timeout, and only then says it could not confirm. It must start
+fast: without ``--config``, ctl takes the ``drone:`` defaults from ``LinkParams`` and imports
+neither pydantic nor YAML (a test keeps ``LinkParams()`` equal to ``config.DroneConfig()``).
 
 What each command sends per tick (besides the navdata link's CONFIG / CTRL / COMWDG)::
 
@@ -34,7 +36,8 @@ import sys
 import time
 from collections import deque
 from collections.abc import Callable
-from typing import Any
+from dataclasses import dataclass, fields, replace
+from typing import TYPE_CHECKING, Any
 
 from gesture_daemon.ardrone import at
 from gesture_daemon.ardrone.at import AtCommand
@@ -42,12 +45,14 @@ from gesture_daemon.ardrone.config_session import ConfigSession
 from gesture_daemon.ardrone.errors import CommandValueError
 from gesture_daemon.ardrone.navdata import ControlState, Navdata, StateFlag
 from gesture_daemon.commands.inspect import logs_to_stderr, navdata_json
-from gesture_daemon.config import DroneConfig, Settings, load_settings
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.link.command_loop import CommandLoop
 from gesture_daemon.link.navdata_link import NavdataLink
 from gesture_daemon.logs import get_logger
 from gesture_daemon.runmarker import live_markers
+
+if TYPE_CHECKING:
+    from gesture_daemon.config import DroneConfig
 
 log = get_logger("commands.ctl")
 
@@ -136,6 +141,28 @@ def describe(nav: Navdata | None) -> str:
     return ", ".join(parts)
 
 
+@dataclass(frozen=True)
+class LinkParams:
+    """What ctl needs of the ``drone:`` config section; the defaults are ``DroneConfig()``'s."""
+
+    host: str = "192.168.1.1"
+    at_port: int = 5556
+    navdata_port: int = 5554
+    navdata_local_port: int = 0
+    navdata_retrigger_s: float = 1.0
+    command_rate_hz: float = 30.0
+    config_ack_timeout_s: float = 0.5
+    config_retries: int = 5
+    session_id: str = "4a1d0c3e"
+    profile_id: str = "6a7e5f21"
+    application_id: str = "9c0b1d7a"
+
+    @classmethod
+    def from_drone(cls, drone: DroneConfig) -> LinkParams:
+        """The same fields from a loaded (validated) ``drone:`` section."""
+        return cls(**{f.name: getattr(drone, f.name) for f in fields(cls)})
+
+
 class Remote:
     """The command loop and navdata link of one ctl run, plus the REF/PCMD state it sends.
 
@@ -144,7 +171,7 @@ class Remote:
     number and returns whether to set bit 8 on this tick.
     """
 
-    def __init__(self, drone: DroneConfig, *, rate_hz: float | None = None, demo: bool = True) -> None:
+    def __init__(self, drone: LinkParams, *, rate_hz: float | None = None, demo: bool = True) -> None:
         self.drone = drone
         self.ref_takeoff: bool | None = None
         self.emergency_pattern: Callable[[int], bool] | None = None
@@ -258,7 +285,7 @@ class Outcome:
         self.message = message
 
 
-def _unreachable(drone: DroneConfig, timeout_s: float) -> Outcome:
+def _unreachable(drone: LinkParams, timeout_s: float) -> Outcome:
     return Outcome(
         EXIT_UNREACHABLE,
         f"no navdata from {drone.host}:{drone.navdata_port} within {timeout_s:g} s: "
@@ -555,9 +582,13 @@ def register(sub: Any) -> None:
     p.set_defaults(func=run)
 
 
-def _drone_config(args: argparse.Namespace) -> DroneConfig:
-    settings = load_settings(args.config) if args.config else Settings()
-    drone = settings.drone
+def _drone_config(args: argparse.Namespace) -> LinkParams:
+    if args.config:
+        from gesture_daemon.config import load_settings  # pydantic and YAML only for a config file
+
+        drone = LinkParams.from_drone(load_settings(args.config).drone)
+    else:
+        drone = LinkParams()
     changes: dict[str, Any] = {}
     if args.host is not None:
         if not args.host.strip():
@@ -570,10 +601,10 @@ def _drone_config(args: argparse.Namespace) -> DroneConfig:
             changes[name] = value
     if drone.host == "sim" and "host" not in changes:
         raise UserInputError("the config says host: sim; give --host and ports of a running simulator")
-    return drone.model_copy(update=changes)
+    return replace(drone, **changes)
 
 
-async def _run(args: argparse.Namespace, drone: DroneConfig) -> Outcome:
+async def _run(args: argparse.Namespace, drone: LinkParams) -> Outcome:
     deadline = time.monotonic() + args.timeout
     async with Remote(drone) as remote:
         outcome: Outcome = await _COMMANDS[args.ctl_command](remote, args, deadline)

@@ -37,16 +37,18 @@ import socket
 import time
 from collections import deque
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from gesture_daemon.ardrone import at
 from gesture_daemon.ardrone.at import AtCommand
 from gesture_daemon.ardrone.config_session import ConfigSession
 from gesture_daemon.ardrone.navdata import Navdata, NavdataSequence, StateFlag, Tag, decode_navdata
-from gesture_daemon.config import DroneConfig
 from gesture_daemon.errors import DroneDataError, UserInputError
 from gesture_daemon.link.command_loop import resolve_ipv4
 from gesture_daemon.logs import get_logger
+
+if TYPE_CHECKING:
+    from gesture_daemon.config import DroneConfig  # ctl's panic button must not wait for pydantic
 
 TRIGGER = b"\x01\x00\x00\x00"
 

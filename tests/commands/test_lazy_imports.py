@@ -95,6 +95,19 @@ def test_ctl_land_loads_no_heavy_module_and_still_sends_land(tmp_path: Path) -> 
     assert re.search(rb"AT\*REF=\d+,290717696\r", received), "ctl land sent no land REF"
     assert "gesture_daemon.commands.ctl" in modules
     assert _heavy(modules) == []
+    # without --config the panic button does not even wait for pydantic or YAML
+    assert [m for m in modules if m.split(".")[0] in ("pydantic", "pydantic_core", "yaml")] == []
+
+
+def test_ctl_link_defaults_are_the_config_defaults() -> None:
+    from dataclasses import asdict
+
+    from gesture_daemon.commands.ctl import LinkParams
+    from gesture_daemon.config import DroneConfig
+
+    params = asdict(LinkParams())
+    assert params == {k: getattr(DroneConfig(), k) for k in params}
+    assert LinkParams.from_drone(DroneConfig(host="10.0.0.9")).host == "10.0.0.9"
 
 
 def test_check_config_loads_no_heavy_module(tmp_path: Path) -> None:
