@@ -16,7 +16,7 @@ $(STAMP): $(BIN)/python pyproject.toml
 	touch $(STAMP)
 
 run: $(STAMP)
-	$(BIN)/gesture-daemon run --simulate --scenario scenarios/demo.yaml --config config.yaml --narrate --log-file out/demo-log.jsonl
+	$(BIN)/gesture-daemon run --simulate --lockstep --scenario scenarios/demo.yaml --config config.yaml --narrate --log-file out/demo-log.jsonl
 
 test: $(STAMP) lint typecheck pytest
 

@@ -215,13 +215,19 @@ class Daemon:
         drone = settings.drone
         self.pilot = Pilot(settings)
         self.encoder = AtEncoder()
+        # one clock for the links, the pilot and the age gate (a simulator's virtual one in lockstep)
         self.navdata = NavdataLink.from_config(
-            drone, on_navdata=self._on_navdata, on_bootstrap=self._on_bootstrap
+            drone, on_navdata=self._on_navdata, on_bootstrap=self._on_bootstrap, clock=clock
         )
         self.command_loop = CommandLoop(
-            drone.host, drone.at_port, drone.command_rate_hz, produce=self._produce, encoder=self.encoder
+            drone.host,
+            drone.at_port,
+            drone.command_rate_hz,
+            produce=self._produce,
+            encoder=self.encoder,
+            clock=clock,
         )
-        self.video = VideoLink.from_config(drone, on_frame=self._on_pave)
+        self.video = VideoLink.from_config(drone, on_frame=self._on_pave, clock=clock)
         self.decoder = H264Decoder()
         self.frame_queue = FrameQueue(settings.video.frame_queue_size)
         self.pool: ClassifierPool | None = None
@@ -326,6 +332,9 @@ class Daemon:
             ),
             now,
         )
+        classified = getattr(self.simulator, "frame_classified", None)
+        if classified is not None:  # lockstep: the in-process simulator's clock may run on
+            classified(result.frame_number)
 
     # ------------------------------------------------------------------------------ the tick
 
@@ -464,6 +473,7 @@ class Daemon:
         state = self.simulator.state()
         point = {
             "t_s": round(now - self.summary.started_s, 2),
+            "clock_s": round(now, 3),  # the daemon's clock, as in the pilot's control_time_s
             "unix_s": round(time.time(), 3),
             "phase": state["phase"],
             "x_m": round(state["x_m"], 3),

@@ -6,6 +6,7 @@ import argparse
 import asyncio
 import json
 import sys
+import time
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -25,6 +26,11 @@ def register(sub: Any) -> None:
         type=Path,
         default=None,
         help="with --simulate: play this scenario, then exit (without one: run until stopped)",
+    )
+    p.add_argument(
+        "--lockstep",
+        action="store_true",
+        help="with --simulate: simulated time waits for the recognizer (same flight on a slow machine)",
     )
     p.add_argument("--narrate", action="store_true", help="print readable progress and a summary")
     p.add_argument(
@@ -82,16 +88,24 @@ async def _main(
     simulate = args.simulate or settings.drone.host == "sim"
     if args.scenario is not None and not simulate:
         raise UserInputError("--scenario needs --simulate (or drone.host: sim)")
+    if args.lockstep and not simulate:
+        raise UserInputError("--lockstep needs --simulate (or drone.host: sim)")
     if simulate:
         from gesture_daemon.sim.scenario import load_scenario
         from gesture_daemon.sim.simulator import SimPorts, Simulator
 
         scenario = load_scenario(args.scenario) if args.scenario is not None else None
-        simulator = Simulator(settings, scenario, SimPorts.free())
+        simulator = Simulator(settings, scenario, SimPorts.free(), lockstep=args.lockstep)
         await simulator.start()
         settings = _with_sim_ports(settings, simulator.ports)
     try:
-        daemon = Daemon(settings, config_path=args.config, simulator=simulator, narrate=narrate)
+        daemon = Daemon(
+            settings,
+            config_path=args.config,
+            simulator=simulator,
+            narrate=narrate,
+            clock=simulator.clock if simulator is not None else time.monotonic,
+        )
         code = await daemon.run()
         return code, daemon.summary_dict()
     finally:

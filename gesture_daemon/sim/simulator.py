@@ -3,7 +3,9 @@
 Owns: binding the four endpoints (AT UDP, navdata UDP, video TCP, control TCP; port 0 picks free
 ports), the fixed-step tick (``TICK_HZ``, 200 Hz like the drone's control loop) that steps
 ``SimDrone``, expires faults, walks the scenario and sends navdata at the drone's rate, applying
-injected faults, and the public API used by the CLI and by tests. Must not: share state with the
+injected faults, and the public API used by the CLI and by tests. ``lockstep=True`` runs it on the
+virtual clock of ``sim/lockstep.py`` (a daemon in the same process then uses ``sim.clock`` and calls
+``sim.frame_classified``). Must not: share state with the
 daemon except over the wire; interpret AT commands (``sim/drone.py``) or encode video
 (``sim/video_server.py``).
 
@@ -26,6 +28,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import math
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -46,6 +49,7 @@ from gesture_daemon.sim.faults import (
     Reboot,
     TcpDrop,
 )
+from gesture_daemon.sim.lockstep import Lockstep
 from gesture_daemon.sim.navdata_server import NavdataServer
 from gesture_daemon.sim.scenario import Scenario, ScenarioClock
 from gesture_daemon.sim.video_encoder import VideoMode, mode_for_codec
@@ -119,8 +123,12 @@ class Simulator:
         *,
         camera_factory: Callable[[int, int], FrameSource] | None = None,
         com_watchdog_bit_s: float | None = None,
+        lockstep: Lockstep | bool = False,
     ) -> None:
         self.settings = settings
+        if lockstep is True:
+            lockstep = Lockstep()
+        self.lockstep: Lockstep | None = lockstep or None
         self.scenario = scenario
         self._requested_ports = ports if ports is not None else SimPorts.from_settings(settings)
         self._ports: SimPorts | None = None
@@ -179,11 +187,23 @@ class Simulator:
     def _now(self) -> float:
         return asyncio.get_running_loop().time()
 
+    @property
+    def clock(self) -> Callable[[], float]:
+        """The clock a daemon flying this simulator in process must use (virtual in lockstep)."""
+        return self.lockstep.now if self.lockstep is not None else time.monotonic
+
+    def frame_classified(self, frame_number: int) -> None:
+        """The in-process daemon fed this video frame's result to its pilot (lockstep runs on)."""
+        if self.lockstep is not None:
+            self.lockstep.frame_classified(frame_number)
+
     async def start(self) -> None:
         """Bind every endpoint and start the tick."""
         if self._started:
             return
         loop = asyncio.get_running_loop()
+        if self.lockstep is not None:
+            self.lockstep.install(loop)  # from here on loop.time() is the virtual clock
         now = loop.time()
         host = self.settings.simulator.bind
         sc = self.scenario
@@ -229,6 +249,7 @@ class Simulator:
                 boot_s=lambda: self.drone.boot_s,
                 emit=self._emit_now,
                 header_size=self.settings.simulator.video_header_size,
+                gate=self.lockstep,
             )
             video_port = await self._video.start(host, req.video)
             self._control = ControlServer(self._emit_now)
@@ -262,9 +283,22 @@ class Simulator:
             with contextlib.suppress(asyncio.CancelledError):
                 await self._tick_task
         await self._close_endpoints()
-        self._events.emit("sim_stopped", self._now())
+        self._events.emit("sim_stopped", self._now(), **self._lockstep_counts())
+        if self.lockstep is not None:
+            self.lockstep.uninstall()
         self._started = False
         self._stopping = False
+
+    def _lockstep_counts(self) -> dict[str, Any]:
+        ls = self.lockstep
+        if ls is None:
+            return {}
+        return {
+            "lockstep_frames_gated": ls.frames_gated,
+            "lockstep_frames_released": ls.frames_released,
+            "lockstep_timeouts": ls.timeouts,
+            "lockstep_paused_s": round(ls.paused_s, 3),
+        }
 
     async def _close_endpoints(self) -> None:
         if self._video is not None:
@@ -303,6 +337,8 @@ class Simulator:
             control_clients=self._control.clients if self._control else 0,
             scenario_time_s=self.scenario_time_s(),
             scenario_done=self._scenario_done.is_set(),
+            lockstep=self.lockstep is not None,
+            **self._lockstep_counts(),
         )
         return snap
 

@@ -29,6 +29,7 @@ import numpy.typing as npt
 
 from gesture_daemon.ardrone.pave import FrameType, encode_pave
 from gesture_daemon.sim.faults import ActiveFaults
+from gesture_daemon.sim.lockstep import Lockstep
 from gesture_daemon.sim.video_encoder import EncodedFrame, H264Encoder, VideoMode
 
 FPS = 30
@@ -74,6 +75,7 @@ class VideoServer:
         emit: Callable[[str, dict[str, Any]], None],
         header_size: int = 64,
         write_buffer_limit: int = WRITE_BUFFER_LIMIT,
+        gate: Lockstep | None = None,
     ) -> None:
         self._view = view
         self._mode = mode
@@ -84,6 +86,7 @@ class VideoServer:
         self._emit = emit
         self.header_size = header_size
         self.write_buffer_limit = write_buffer_limit
+        self._gate = gate  # lockstep: the clock stands while a frame is on its way to the pilot
         self.server: asyncio.Server | None = None
         self._writer: asyncio.StreamWriter | None = None
         self._task: asyncio.Task[None] | None = None
@@ -159,6 +162,10 @@ class VideoServer:
         last_frame_number = -1
         last_gop: int | None = None
         pending: asyncio.Future[EncodedFrame] | None = None
+        gate = self._gate
+        release = gate.frame_dropped if gate is not None else _no_gate
+        if gate is not None:
+            gate.connection_started()
         try:
             next_t = loop.time()
             while not writer.is_closing():
@@ -193,6 +200,8 @@ class VideoServer:
                 view = self._view()
                 gesture = view.gesture if abs(view.bearing_deg) <= HALF_FOV_DEG else "none"
                 t_s = now - self._boot_s()
+                if gate is not None:
+                    gate.frame_begin()
                 # The shield keeps a cancelled stream from closing the encoder under the worker thread.
                 pending = loop.run_in_executor(
                     None,
@@ -205,17 +214,20 @@ class VideoServer:
                 encoded_any = True
                 first, joining = joining, False
                 if first and encoded.keyframe and not on_grid:
+                    release()
                     continue  # the encoder's start-up IDR, off the drone's grid: never on the wire
                 # The position in the encoder's stream: frames dropped below leave a gap in it.
                 position = byte_position
                 byte_position += len(encoded.payload)
                 if skip_until_idr and not encoded.keyframe:
                     self.frames_dropped += 1
+                    release()
                     continue
                 skip_until_idr = False
                 if writer.transport.get_write_buffer_size() > self.write_buffer_limit:
                     self.frames_dropped += 1
                     skip_until_idr = True
+                    release()
                     continue
                 packet = encode_pave(
                     encoded.payload,
@@ -241,11 +253,15 @@ class VideoServer:
                 delay = self._faults.delay_s("video")
                 if delay <= 0.0 and last_write_at <= loop.time():
                     writer.write(corrupted)
+                    if gate is not None:
+                        gate.frame_sent(frame_number, keyframe=encoded.keyframe)
                 else:
                     at = max(last_write_at, loop.time() + delay)
                     last_write_at = at
                     loop.call_at(at, _late_write, writer, corrupted)
+                    release()  # a delayed frame arrives later in simulated time
         finally:
+            release()
             if encoder is not None:
                 _close_after(encoder, pending)
 
@@ -271,6 +287,10 @@ def _close_after(encoder: H264Encoder, pending: asyncio.Future[EncodedFrame] | N
         encoder.close()
 
     pending.add_done_callback(done)
+
+
+def _no_gate() -> None:
+    """No lockstep: nothing to release."""
 
 
 def _late_write(writer: asyncio.StreamWriter, data: bytes) -> None:

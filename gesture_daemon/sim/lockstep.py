@@ -1,0 +1,153 @@
+"""Lockstep: virtual time for the in-process simulator and daemon, so a flight does not depend on the machine's speed.
+
+Owns: the virtual clock of one event loop and the video gate that stops it. Like PX4's
+software-in-the-loop lockstep, simulated time advances only when both sides are ready: from the
+moment the simulator starts rendering a video frame until the daemon has fed that frame's
+classification to its pilot, the clock stands still. Rendering, encoding, the TCP hop, decoding and
+recognition then take no simulated time, every frame the simulated camera films is classified, and
+the frame the pilot acts on is never late in simulated time. On a fast machine the clock runs with
+real time; on a slow one it runs slower, and the flight is the same.
+
+How: ``install(loop)`` replaces the running loop's ``time()`` by ``now()``. Everything in the
+simulator already runs on ``loop.time()`` (its 200 Hz tick, navdata, the video frame clock, the
+scenario, faults), and so do ``asyncio.sleep`` and every timeout, so they all stop with it; the daemon
+must be built with ``clock=lockstep.now`` (``Simulator.clock``) so its links, pilot and age gate use
+the same time. I/O and executor results still arrive while the clock stands (they wake the loop), so
+the frame's journey completes. A frame the daemon will not classify (dropped by back-pressure, sent
+before the first IDR of a connection, or a delay fault) releases the clock at once; any other wait
+ends after ``max_pause_s`` of real time (``timeouts`` counts those), so a lost frame can never hang
+the flight; after such a timeout the clock runs with real time (a wedged pipeline is then wedged in
+simulated time too, as the daemon's watchdog must see it) until the daemon classifies a frame again.
+
+In process only (``run --simulate --lockstep`` and the end-to-end tests): the daemon tells the
+simulator by calling ``frame_classified(frame_number)``. Not for a systemd service: while the clock
+stands the daemon's sd_notify watchdog pings stand too. Must not: know the protocol, the pilot or
+the recognizer; touch anything but the clock of the loop it was installed on.
+"""
+
+from __future__ import annotations
+
+import asyncio
+from collections.abc import Callable
+
+DEFAULT_MAX_PAUSE_S = 5.0
+"""Real seconds one frame may hold the clock before it runs on regardless (a frame that got lost)."""
+
+
+class Lockstep:
+    """The virtual clock of one event loop, stopped while a video frame is on its way to the pilot."""
+
+    def __init__(
+        self, max_pause_s: float = DEFAULT_MAX_PAUSE_S, *, real: Callable[[], float] | None = None
+    ) -> None:
+        self.max_pause_s = max_pause_s
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._real: Callable[[], float] | None = real  # None: the loop's own clock, at install()
+        self._paused_total = 0.0
+        self._paused_at: float | None = None
+        self._waiting_for: int | None = None
+        self._synced = False
+        self._suspended = False  # after a timeout: real time until the daemon classifies again
+        self.frames_gated = 0
+        """Frames the clock waited for until the daemon classified them."""
+        self.frames_released = 0
+        """Frames that released the clock at once (never reach the pilot)."""
+        self.timeouts = 0
+        """Waits that ended after ``max_pause_s`` of real time."""
+
+    # ---- the clock ----------------------------------------------------------------------------------
+
+    def install(self, loop: asyncio.AbstractEventLoop) -> None:
+        """Make ``loop.time()`` this virtual clock (it starts equal to the loop's own time)."""
+        if self._loop is not None:
+            return
+        self._loop = loop
+        if self._real is None:
+            self._real = loop.time
+        loop.time = self.now  # type: ignore[method-assign]
+
+    def uninstall(self) -> None:
+        """Give the loop its own clock back (time then jumps ahead by the time spent paused)."""
+        if self._loop is None:
+            return
+        self._resume()
+        if self._loop.__dict__.get("time") == self.now:
+            del self._loop.time
+        self._loop = None
+
+    @property
+    def installed(self) -> bool:
+        return self._loop is not None
+
+    @property
+    def paused(self) -> bool:
+        return self._paused_at is not None
+
+    @property
+    def paused_s(self) -> float:
+        """Real seconds the clock stood still so far (how much slower than real time the flight ran)."""
+        return self._paused_total
+
+    def now(self) -> float:
+        """Virtual time: the loop's real time minus every pause (and frozen during one)."""
+        real = self._real_now()
+        if self._paused_at is not None:
+            if real - self._paused_at <= self.max_pause_s:
+                return self._paused_at - self._paused_total
+            self.timeouts += 1
+            self._suspended = True
+            self._resume(real)
+        return real - self._paused_total
+
+    def _real_now(self) -> float:
+        if self._real is None:
+            return asyncio.get_running_loop().time()
+        return self._real()
+
+    def _pause(self) -> None:
+        if self._paused_at is None and self._real is not None:
+            self._paused_at = self._real_now()
+
+    def _resume(self, real: float | None = None) -> None:
+        if self._paused_at is not None:
+            self._paused_total += (self._real_now() if real is None else real) - self._paused_at
+        self._paused_at = None
+        self._waiting_for = None
+
+    # ---- the simulator's video server -----------------------------------------------------------------
+
+    def frame_begin(self) -> None:
+        """The camera starts rendering a frame: stop the clock (not while suspended by a timeout)."""
+        if not self._suspended:
+            self._pause()
+
+    def connection_started(self) -> None:
+        """A video client connected: its decoder needs an IDR before any frame counts."""
+        self._synced = False
+
+    def frame_sent(self, frame_number: int, *, keyframe: bool) -> None:
+        """The frame is on the wire: keep the clock stopped until the daemon classified it.
+
+        Frames before the first IDR of a connection cannot be decoded, so they release the clock.
+        """
+        if keyframe:
+            self._synced = True
+        if not self._synced or self._suspended:
+            self.frame_dropped()
+            return
+        self._waiting_for = frame_number
+        self.frames_gated += 1
+
+    def frame_dropped(self) -> None:
+        """The frame will not reach the daemon (or not now): run the clock on."""
+        if self._paused_at is not None:
+            self.frames_released += 1
+        self._resume()
+
+    # ---- the daemon -------------------------------------------------------------------------------
+
+    def frame_classified(self, frame_number: int) -> None:
+        """The daemon fed this frame's result to its pilot: the clock runs on if it waited for it."""
+        self._suspended = False  # the pipeline delivers again: back to lockstep from the next frame
+        if self._waiting_for is not None and frame_number >= self._waiting_for:
+            self._resume()
