@@ -79,17 +79,27 @@ async def fly(
     during: Callable[[Simulator, Daemon], Awaitable[None]] | None = None,
     timeout_s: float = 120.0,
     daemon_class: type[Daemon] = Daemon,
+    lockstep: bool = True,
 ) -> Flight:
-    """Fly ``scenario`` with the daemon; return when the daemon exits (or fail after ``timeout_s``)."""
+    """Fly ``scenario`` with the daemon; return when the daemon exits (or fail after ``timeout_s``).
+
+    ``lockstep`` (the default): simulated time waits for the recognizer (``sim/lockstep.py``), so
+    what the daemon commands does not depend on how fast or busy this machine is; ``timeout_s`` and
+    every wait in ``during`` are then in simulated seconds. ``lockstep=False`` flies in real time,
+    for the tests that assert only what must hold at any speed.
+    """
     settings = settings or settings_for(tmp_path)
     stream = io.StringIO()
     configure_logging("info", "json", stream=stream)
-    sim = Simulator(settings, parse_scenario(scenario), SimPorts.free())
+    sim = Simulator(settings, parse_scenario(scenario), SimPorts.free(), lockstep=lockstep)
     await sim.start()
     samples: list[dict[str, Any]] = []
     try:
         daemon = daemon_class(
-            _with_sim_ports(settings, sim.ports), simulator=sim, recognizer_factory=recognizer_factory
+            _with_sim_ports(settings, sim.ports),
+            simulator=sim,
+            recognizer_factory=recognizer_factory,
+            clock=sim.clock,
         )
 
         async def sample() -> None:

@@ -19,7 +19,8 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def _segment(track: list[dict[str, Any]], t0: float, t1: float) -> list[dict[str, Any]]:
-    return [p for p in track if t0 <= p["unix_s"] <= t1]
+    """The track between two times of the daemon's clock (simulated time: the flight is in lockstep)."""
+    return [p for p in track if t0 <= p["clock_s"] <= t1]
 
 
 def test_make_run_demo_flight(tmp_path: Path) -> None:
@@ -37,6 +38,7 @@ def test_make_run_demo_flight(tmp_path: Path) -> None:
             "gesture_daemon.cli",
             "run",
             "--simulate",
+            "--lockstep",
             "--scenario",
             str(ROOT / "scenarios" / "demo.yaml"),
             "--config",
@@ -49,7 +51,7 @@ def test_make_run_demo_flight(tmp_path: Path) -> None:
         ],
         capture_output=True,
         text=True,
-        timeout=240,
+        timeout=1800,  # a failure guard only: in lockstep a busy machine makes the flight slower, not different
         check=False,
     )
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
@@ -74,7 +76,7 @@ def test_make_run_demo_flight(tmp_path: Path) -> None:
     assert max(p["z_m"] for p in track) > 0.8
 
     def when(command: str, nth: int = 0) -> float:
-        return _iso([e for e in accepted if e["command"] == command][nth]["timestamp"])
+        return float([e for e in accepted if e["command"] == command][nth]["control_time_s"])
 
     left = _segment(track, when("left"), when("left") + 2.0)
     assert left[-1]["x_m"] < left[0]["x_m"] - 0.2, left
@@ -83,12 +85,12 @@ def test_make_run_demo_flight(tmp_path: Path) -> None:
     forward = _segment(track, when("standoff", 0), when("standoff", 0) + 3.0)
     assert min(p["operator_distance_m"] for p in forward) < forward[0]["operator_distance_m"] - 0.2, forward
     stepped_in = next(
-        _iso(e["timestamp"]) for e in logs if e["event"] == "sim_operator_moved" and e["distance_m"] < 1
+        float(e["t_s"]) for e in logs if e["event"] == "sim_operator_moved" and e["distance_m"] < 1
     )
     back_at = min(
-        _iso(e["timestamp"])
+        float(e["control_time_s"])
         for e in accepted
-        if e["command"] == "standoff" and _iso(e["timestamp"]) > stepped_in
+        if e["command"] == "standoff" and float(e["control_time_s"]) > stepped_in
     )
     back = _segment(track, back_at, back_at + 3.0)
     assert back[-1]["operator_distance_m"] > back[0]["operator_distance_m"] + 0.1, back
@@ -109,9 +111,3 @@ def test_make_run_demo_flight(tmp_path: Path) -> None:
 
     assert summary["frames"]["classified"] > 100
     assert summary["latency_ms"]["p95"] is not None
-
-
-def _iso(text: str) -> float:
-    from datetime import datetime
-
-    return datetime.fromisoformat(text.replace("Z", "+00:00")).timestamp()

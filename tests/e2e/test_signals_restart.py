@@ -1,7 +1,9 @@
 """SIGTERM lands before exit in every flight state; a restart with the drone in the air does not land it.
 
-The signal tests send real signals: to a ``gesture-daemon run --simulate`` subprocess, and to this
-process while the daemon runs in its event loop (it installs its handlers on the loop).
+The signal tests send real signals: to a ``gesture-daemon run --simulate --lockstep`` subprocess, and
+to this process while the daemon runs in its event loop (it installs its handlers on the loop). The
+flights that must take off first run in lockstep (``sim/lockstep.py``), so a busy machine does not
+keep the drone on the ground; SIGTERM on the ground runs in real time.
 """
 
 from __future__ import annotations
@@ -55,7 +57,8 @@ def test_sigterm_in_flight_lands_then_exits_zero(tmp_path: Path) -> None:
     summary = tmp_path / "summary.json"
     proc = subprocess.Popen(
         [
-            *(sys.executable, "-m", "gesture_daemon.cli", "run", "--simulate", "--scenario", str(scenario)),
+            *(sys.executable, "-m", "gesture_daemon.cli", "run", "--simulate", "--lockstep"),
+            *("--scenario", str(scenario)),
             *("--config", str(cfg), "--log-file", str(log), "--summary-json", str(summary)),
         ],
         stdout=subprocess.PIPE,
@@ -63,11 +66,11 @@ def test_sigterm_in_flight_lands_then_exits_zero(tmp_path: Path) -> None:
         text=True,
     )
     try:
-        _wait_for_line(log, '"new": "hovering"', proc, 60)
+        _wait_for_line(log, '"new": "hovering"', proc, 900)  # a failure guard: lockstep runs slower when busy
         proc.send_signal(signal.SIGTERM)
         time.sleep(0.3)
         proc.send_signal(signal.SIGTERM)  # a second signal does not abort the landing
-        out, _ = proc.communicate(timeout=40)
+        out, _ = proc.communicate(timeout=600)  # a failure guard; the landing is in simulated time
     finally:
         if proc.poll() is None:
             proc.kill()
@@ -84,7 +87,9 @@ def test_sigterm_in_flight_lands_then_exits_zero(tmp_path: Path) -> None:
     assert track[-1]["phase"] == "landed"
 
 
-async def _flight_with_signal(tmp_path: Path, scenario: dict[str, Any], phase: str) -> dict[str, Any]:
+async def _flight_with_signal(
+    tmp_path: Path, scenario: dict[str, Any], phase: str, *, lockstep: bool
+) -> dict[str, Any]:
     seen: dict[str, Any] = {}
 
     async def during(sim: Simulator, daemon: Daemon) -> None:
@@ -94,7 +99,7 @@ async def _flight_with_signal(tmp_path: Path, scenario: dict[str, Any], phase: s
         seen["phase_at_signal"] = sim.state()["phase"]
         os.kill(os.getpid(), signal.SIGTERM)
 
-    flight = await fly(tmp_path, scenario, during=during, timeout_s=90)
+    flight = await fly(tmp_path, scenario, during=during, timeout_s=90, lockstep=lockstep)
     seen["flight"] = flight
     return seen
 
@@ -111,7 +116,9 @@ async def test_sigterm_in_each_state_lands_before_exit(tmp_path: Path, phase: st
     # The operator stands at 1.5 m, well inside the shipped cascades' reliable range, so that the
     # test is about the signal and not about recognition at the edge of the range.
     scenario = {"end": 60, "operator_distance_m": 1.5, "steps": steps}
-    seen = await _flight_with_signal(tmp_path, scenario, phase)
+    # In flight the take-off must happen, so those run in lockstep (simulated time waits for the
+    # recognizer); on the ground nothing depends on recognition: that one runs in real time.
+    seen = await _flight_with_signal(tmp_path, scenario, phase, lockstep=phase != "landed")
     flight = seen["flight"]
     assert seen.get("phase_at_signal") == phase, f"no signal in {phase}: phases {flight.sim_phases()}"
     assert flight.exit_code == 0
@@ -123,11 +130,11 @@ async def test_sigterm_in_each_state_lands_before_exit(tmp_path: Path, phase: st
 
 async def test_restart_with_drone_in_the_air_hovers_and_waits(tmp_path: Path) -> None:
     settings = settings_for(tmp_path)
-    sim = Simulator(settings, parse_scenario({"end": 300, "steps": TAKEOFF}), SimPorts.free())
+    sim = Simulator(settings, parse_scenario({"end": 300, "steps": TAKEOFF}), SimPorts.free(), lockstep=True)
     await sim.start()
     try:
         wired = _with_sim_ports(settings, sim.ports)
-        first = Daemon(wired, simulator=sim)
+        first = Daemon(wired, simulator=sim, clock=sim.clock)
         task = asyncio.create_task(first.run())
         await sim.wait_for(lambda s: s["phase"] in ("hovering", "flying"), 40)
         task.cancel()  # the daemon dies without landing (a crash, SIGKILL, a watchdog kill)
@@ -136,7 +143,7 @@ async def test_restart_with_drone_in_the_air_hovers_and_waits(tmp_path: Path) ->
         assert sim.state()["phase"] in ("hovering", "flying")
         events_before = len(sim.events)
 
-        second = Daemon(wired, simulator=sim)
+        second = Daemon(wired, simulator=sim, clock=sim.clock)
         task = asyncio.create_task(second.run())
         await asyncio.sleep(6.0)  # longer than the drone's 2 s com watchdog: the new daemon keeps the link
         state = sim.state()
