@@ -12,12 +12,16 @@ How: ``install(loop)`` replaces the running loop's ``time()`` by ``now()``. Ever
 simulator already runs on ``loop.time()`` (its 200 Hz tick, navdata, the video frame clock, the
 scenario, faults), and so do ``asyncio.sleep`` and every timeout, so they all stop with it; the daemon
 must be built with ``clock=lockstep.now`` (``Simulator.clock``) so its links, pilot and age gate use
-the same time. I/O and executor results still arrive while the clock stands (they wake the loop), so
-the frame's journey completes. A frame the daemon will not classify (dropped by back-pressure, sent
-before the first IDR of a connection, or a delay fault) releases the clock at once; any other wait
-ends after ``max_pause_s`` of real time (``timeouts`` counts those), so a lost frame can never hang
-the flight; after such a timeout the clock runs with real time (a wedged pipeline is then wedged in
-simulated time too, as the daemon's watchdog must see it) until the daemon classifies a frame again.
+the same time. The clock does not follow real time: a metronome thread asks the loop for a beat
+every 5 ms, and each beat the loop runs advances it by 5 ms, unless a frame holds it. So simulated
+time never runs faster than real time, and a loop starved by a busy machine loses time rather than
+leaping over it (no navdata silence, no late command tick that the simulated world did not see).
+I/O and executor results still arrive while the clock stands (they wake the loop), so the frame's
+journey completes. A frame the daemon will not classify (dropped by back-pressure, sent before the
+first IDR of a connection, or a delay fault) releases the clock at once; any other wait ends after
+``max_pause_s`` of real time (``timeouts`` counts those), so a lost frame can never hang the flight;
+after such a timeout frames stop holding the clock (a wedged pipeline is then wedged in simulated
+time too, as the daemon's watchdog must see it) until the daemon classifies a frame again.
 
 In process only (``run --simulate --lockstep`` and the end-to-end tests): the daemon tells the
 simulator by calling ``frame_classified(frame_number)``. Not for a systemd service: while the clock
@@ -28,26 +32,43 @@ the recognizer; touch anything but the clock of the loop it was installed on.
 from __future__ import annotations
 
 import asyncio
+import threading
+import time
 from collections.abc import Callable
 
-DEFAULT_MAX_PAUSE_S = 5.0
+DEFAULT_MAX_PAUSE_S = 10.0
 """Real seconds one frame may hold the clock before it runs on regardless (a frame that got lost)."""
+
+STEP_S = 0.005
+"""One beat of the virtual clock: the simulator's 200 Hz tick."""
 
 
 class Lockstep:
     """The virtual clock of one event loop, stopped while a video frame is on its way to the pilot."""
 
     def __init__(
-        self, max_pause_s: float = DEFAULT_MAX_PAUSE_S, *, real: Callable[[], float] | None = None
+        self,
+        max_pause_s: float = DEFAULT_MAX_PAUSE_S,
+        *,
+        step_s: float = STEP_S,
+        real: Callable[[], float] = time.monotonic,
+        metronome: bool = True,
     ) -> None:
         self.max_pause_s = max_pause_s
+        self.step_s = step_s
+        self._real = real
+        self._metronome_wanted = metronome
         self._loop: asyncio.AbstractEventLoop | None = None
-        self._real: Callable[[], float] | None = real  # None: the loop's own clock, at install()
+        self._virtual = real()
+        self._offset: float | None = None  # after uninstall: real minus virtual, the clock runs on
+        self._paused_at: float | None = None  # real time the current pause began
         self._paused_total = 0.0
-        self._paused_at: float | None = None
         self._waiting_for: int | None = None
         self._synced = False
-        self._suspended = False  # after a timeout: real time until the daemon classifies again
+        self._suspended = False  # after a timeout: no pausing until the daemon classifies again
+        self._beat_pending = False
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
         self.frames_gated = 0
         """Frames the clock waited for until the daemon classified them."""
         self.frames_released = 0
@@ -58,22 +79,31 @@ class Lockstep:
     # ---- the clock ----------------------------------------------------------------------------------
 
     def install(self, loop: asyncio.AbstractEventLoop) -> None:
-        """Make ``loop.time()`` this virtual clock (it starts equal to the loop's own time)."""
+        """Make ``loop.time()`` this virtual clock (it starts at the loop's own time) and start beating."""
         if self._loop is not None:
             return
         self._loop = loop
-        if self._real is None:
-            self._real = loop.time
+        self._virtual = loop.time()
+        self._offset = None
         loop.time = self.now  # type: ignore[method-assign]
+        if self._metronome_wanted:
+            self._stop.clear()
+            self._thread = threading.Thread(target=self._metronome, name="sim-lockstep", daemon=True)
+            self._thread.start()
 
     def uninstall(self) -> None:
-        """Give the loop its own clock back (time then jumps ahead by the time spent paused)."""
+        """Give the loop its own clock back (it jumps ahead by the time spent paused or starved)."""
         if self._loop is None:
             return
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout=1.0)
+            self._thread = None
         self._resume()
         if self._loop.__dict__.get("time") == self.now:
             del self._loop.time
         self._loop = None
+        self._offset = self._real() - self._virtual
 
     @property
     def installed(self) -> bool:
@@ -85,32 +115,49 @@ class Lockstep:
 
     @property
     def paused_s(self) -> float:
-        """Real seconds the clock stood still so far (how much slower than real time the flight ran)."""
+        """Real seconds the clock stood still for a frame so far."""
         return self._paused_total
 
     def now(self) -> float:
-        """Virtual time: the loop's real time minus every pause (and frozen during one)."""
-        real = self._real_now()
+        """Virtual time: advanced only by ``beat()``, one ``step_s`` at a time."""
+        if self._offset is not None:
+            return self._real() - self._offset
+        return self._virtual
+
+    def beat(self) -> None:
+        """One step of the metronome, on the loop: advance the clock by ``step_s`` unless it stands.
+
+        The metronome thread asks for a beat every ``step_s`` of real time, but never queues a
+        second before the first ran: a loop that was starved for a while loses that time instead of
+        leaping over it (navdata and the command loop see no silence that did not happen).
+        """
+        self._beat_pending = False
         if self._paused_at is not None:
-            if real - self._paused_at <= self.max_pause_s:
-                return self._paused_at - self._paused_total
+            if self._real() - self._paused_at <= self.max_pause_s:
+                return
             self.timeouts += 1
             self._suspended = True
-            self._resume(real)
-        return real - self._paused_total
+            self._resume()
+        self._virtual += self.step_s
 
-    def _real_now(self) -> float:
-        if self._real is None:
-            return asyncio.get_running_loop().time()
-        return self._real()
+    def _metronome(self) -> None:
+        loop = self._loop
+        while loop is not None and not self._stop.wait(self.step_s):
+            if self._beat_pending:
+                continue
+            self._beat_pending = True
+            try:
+                loop.call_soon_threadsafe(self.beat)
+            except RuntimeError:  # the loop closed
+                return
 
     def _pause(self) -> None:
-        if self._paused_at is None and self._real is not None:
-            self._paused_at = self._real_now()
+        if self._paused_at is None:
+            self._paused_at = self._real()
 
-    def _resume(self, real: float | None = None) -> None:
+    def _resume(self) -> None:
         if self._paused_at is not None:
-            self._paused_total += (self._real_now() if real is None else real) - self._paused_at
+            self._paused_total += self._real() - self._paused_at
         self._paused_at = None
         self._waiting_for = None
 

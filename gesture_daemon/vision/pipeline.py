@@ -256,7 +256,7 @@ class ClassifierPool:
             else:
                 result = Classified(frame.frame_number, frame.arrival_s, started, finished, detection)
                 self.stats.classified += 1
-                self.stats.latencies_s.append(finished - frame.arrival_s)
+                self.stats.latencies_s.append(self._clock() - frame.arrival_s)  # arrival is on our clock
                 ready = self._reorder.finished(result)
             finally:
                 self._busy.pop(index, None)
