@@ -217,13 +217,19 @@ class Daemon:
         drone = settings.drone
         self.pilot = Pilot(settings)
         self.encoder = AtEncoder()
+        # one clock for the links, the pilot and the age gate (a simulator's virtual one in lockstep)
         self.navdata = NavdataLink.from_config(
-            drone, on_navdata=self._on_navdata, on_bootstrap=self._on_bootstrap
+            drone, on_navdata=self._on_navdata, on_bootstrap=self._on_bootstrap, clock=clock
         )
         self.command_loop = CommandLoop(
-            drone.host, drone.at_port, drone.command_rate_hz, produce=self._produce, encoder=self.encoder
+            drone.host,
+            drone.at_port,
+            drone.command_rate_hz,
+            produce=self._produce,
+            encoder=self.encoder,
+            clock=clock,
         )
-        self.video = VideoLink.from_config(drone, on_frame=self._on_pave)
+        self.video = VideoLink.from_config(drone, on_frame=self._on_pave, clock=clock)
         self.decoder = H264Decoder()
         self.frame_queue = FrameQueue(settings.video.frame_queue_size)
         self.pool: ClassifierPool | None = None
@@ -342,6 +348,9 @@ class Daemon:
             ),
             now,
         )
+        classified = getattr(self.simulator, "frame_classified", None)
+        if classified is not None:  # lockstep: the in-process simulator's clock may run on
+            classified(result.frame_number)
 
     def operator_request(self, request: OperatorRequest) -> None:
         """A person's hover or land from outside gestures (the console): to the pilot like any event."""
@@ -488,6 +497,7 @@ class Daemon:
         state = self.simulator.state()
         point = {
             "t_s": round(now - self.summary.started_s, 2),
+            "clock_s": round(now, 3),  # the daemon's clock, as in the pilot's control_time_s
             "unix_s": round(time.time(), 3),
             "phase": state["phase"],
             "x_m": round(state["x_m"], 3),
@@ -568,8 +578,8 @@ class Daemon:
         raise _Stop(self._stop_reason or "stop")
 
     async def _scenario_task(self) -> None:
-        if self.simulator is None:
-            return
+        if self.simulator is None or getattr(self.simulator, "scenario", None) is None:
+            return  # no scenario: the simulated operator shows nothing and the daemon runs until stopped
         await self.simulator.scenario_done.wait()
         self.log.info("scenario_ended")
         if self._narrator is not None:

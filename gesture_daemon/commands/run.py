@@ -6,6 +6,7 @@ import argparse
 import asyncio
 import json
 import sys
+import time
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -21,7 +22,15 @@ def register(sub: Any) -> None:
         "--simulate", action="store_true", help="start the built-in simulator on loopback and fly it"
     )
     p.add_argument(
-        "--scenario", type=Path, default=None, help="with --simulate: play this scenario, then exit"
+        "--scenario",
+        type=Path,
+        default=None,
+        help="with --simulate: play this scenario, then exit (without one: run until stopped)",
+    )
+    p.add_argument(
+        "--lockstep",
+        action="store_true",
+        help="with --simulate: simulated time waits for the recognizer (same flight on a slow machine)",
     )
     p.add_argument("--narrate", action="store_true", help="print readable progress and a summary")
     p.add_argument(
@@ -98,6 +107,8 @@ async def _main(
     if getattr(args, "camera", None) is not None and not simulate:
         raise UserInputError("--camera needs --simulate (or drone.host: sim)")
     camera = None
+    if args.lockstep and not simulate:
+        raise UserInputError("--lockstep needs --simulate (or drone.host: sim)")
     if simulate:
         from gesture_daemon.sim.camera_args import camera_from_args
         from gesture_daemon.sim.scenario import load_scenario
@@ -105,11 +116,19 @@ async def _main(
 
         scenario = load_scenario(args.scenario) if args.scenario is not None else None
         camera = camera_from_args(args)
-        simulator = Simulator(settings, scenario, SimPorts.free(), camera_factory=camera)
+        simulator = Simulator(
+            settings, scenario, SimPorts.free(), camera_factory=camera, lockstep=args.lockstep
+        )
         await simulator.start()
         settings = _with_sim_ports(settings, simulator.ports)
     try:
-        daemon = Daemon(settings, config_path=args.config, simulator=simulator, narrate=narrate)
+        daemon = Daemon(
+            settings,
+            config_path=args.config,
+            simulator=simulator,
+            narrate=narrate,
+            clock=simulator.clock if simulator is not None else time.monotonic,
+        )
         code = await daemon.run()
         return code, daemon.summary_dict()
     finally:

@@ -80,17 +80,29 @@ async def fly(
     timeout_s: float = 120.0,
     daemon_class: type[Daemon] = Daemon,
     camera_factory: Callable[[int, int], Any] | None = None,
+    lockstep: bool = True,
 ) -> Flight:
-    """Fly ``scenario`` with the daemon; return when the daemon exits (or fail after ``timeout_s``)."""
+    """Fly ``scenario`` with the daemon; return when the daemon exits (or fail after ``timeout_s``).
+
+    ``lockstep`` (the default): simulated time waits for the recognizer (``sim/lockstep.py``), so
+    what the daemon commands does not depend on how fast or busy this machine is; ``timeout_s`` and
+    every wait in ``during`` are then in simulated seconds. ``lockstep=False`` flies in real time,
+    for the tests that assert only what must hold at any speed.
+    """
     settings = settings or settings_for(tmp_path)
     stream = io.StringIO()
     configure_logging("info", "json", stream=stream)
-    sim = Simulator(settings, parse_scenario(scenario), SimPorts.free(), camera_factory=camera_factory)
+    sim = Simulator(
+        settings, parse_scenario(scenario), SimPorts.free(), camera_factory=camera_factory, lockstep=lockstep
+    )
     await sim.start()
     samples: list[dict[str, Any]] = []
     try:
         daemon = daemon_class(
-            _with_sim_ports(settings, sim.ports), simulator=sim, recognizer_factory=recognizer_factory
+            _with_sim_ports(settings, sim.ports),
+            simulator=sim,
+            recognizer_factory=recognizer_factory,
+            clock=sim.clock,
         )
 
         async def sample() -> None:
