@@ -155,6 +155,22 @@ control:
   standoff_tolerance_m: 0.15
   # Take-off not started this long after the command: give up (land bit), in s. Default: 5.0.
   takeoff_timeout_s: 5.0
+  # Yaw to keep the operator centred in the picture while flying (see `control.yaw_*`). Default: true.
+  yaw_enabled: true
+  # No yaw while the operator's bearing is within this, in degrees. Default: 6.0.
+  yaw_dead_band_deg: 6.0
+  # Yaw rate per degree of the operator's bearing, in (deg/s)/deg. Default: 2.0.
+  yaw_gain_deg_s_per_deg: 2.0
+  # Fastest yaw the centring asks for, in deg/s. Default: 40.0.
+  yaw_rate_max_deg_s: 40.0
+  # Fastest change of the centring's yaw rate, in deg/s per second. Default: 120.0.
+  yaw_accel_max_deg_s2: 120.0
+  # Time constant of the bearing's smoothing before the yaw law, in s. Default: 0.15.
+  yaw_smoothing_s: 0.15
+  # A bearing older than this is not steered on (the yaw stops), in s. Default: 0.3.
+  yaw_bearing_max_age_s: 0.3
+  # Left/right orbit: pitch per metre of distance error from the distance at the start, per m. Default: 0.5.
+  orbit_gain_per_m: 0.5
   # Gesture meanings per flight phase (`landed`, `flying`); longer holds override shorter. Default: see below.
   mapping:
     flying:
@@ -202,6 +218,14 @@ watchdog:
   pipeline_stall_s: 1.0
   # No gesture seen this long: the operator is lost (the hold ends, motion needs a fresh gesture), in seconds. Motion itself stops sooner, `control.release_hover_s` after the last sighting. Default: 0.5.
   operator_lost_s: 0.5
+  # Operator not seen this long while flying: turn slowly toward where they were last seen, in s. Default: 3.0.
+  operator_search_s: 3.0
+  # The search turn lasts at most this long (and at most one turn), in seconds. Default: 15.0.
+  operator_search_max_s: 15.0
+  # Yaw rate of the search turn, in deg/s. Default: 30.0.
+  operator_search_rate_deg_s: 30.0
+  # Operator not seen this long while flying: land (latched), in seconds. Default: 30.0.
+  operator_lost_land_s: 30.0
 
 # Signals.
 shutdown:

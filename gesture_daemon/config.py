@@ -294,6 +294,34 @@ class ControlConfig(_Model):
         le=30,
         description="Take-off not started this long after the command: give up (land bit), in s.",
     )
+    yaw_enabled: bool = Field(
+        True,
+        description="Yaw to keep the operator centred in the picture while flying (see `control.yaw_*`).",
+    )
+    yaw_dead_band_deg: float = Field(
+        6.0, ge=0, le=30, description="No yaw while the operator's bearing is within this, in degrees."
+    )
+    yaw_gain_deg_s_per_deg: float = Field(
+        2.0, gt=0, le=10, description="Yaw rate per degree of the operator's bearing, in (deg/s)/deg."
+    )
+    yaw_rate_max_deg_s: float = Field(
+        40.0, gt=0, le=100, description="Fastest yaw the centring asks for, in deg/s."
+    )
+    yaw_accel_max_deg_s2: float = Field(
+        120.0, gt=0, description="Fastest change of the centring's yaw rate, in deg/s per second."
+    )
+    yaw_smoothing_s: float = Field(
+        0.15, ge=0, le=2, description="Time constant of the bearing's smoothing before the yaw law, in s."
+    )
+    yaw_bearing_max_age_s: float = Field(
+        0.3, gt=0, le=2, description="A bearing older than this is not steered on (the yaw stops), in s."
+    )
+    orbit_gain_per_m: float = Field(
+        0.5,
+        ge=0,
+        le=5,
+        description="Left/right orbit: pitch per metre of distance error from the distance at the start, per m.",
+    )
     mapping: dict[FlightPhase, dict[str, list[Binding]]] = Field(
         default_factory=_default_mapping,
         description="Gesture meanings per flight phase (`landed`, `flying`); longer holds override shorter.",
@@ -359,6 +387,20 @@ class WatchdogConfig(_Model):
             "in seconds. Motion itself stops sooner, `control.release_hover_s` after the last sighting."
         ),
     )
+    operator_search_s: float = Field(
+        3.0,
+        gt=0,
+        description="Operator not seen this long while flying: turn slowly toward where they were last seen, in s.",
+    )
+    operator_search_max_s: float = Field(
+        15.0, gt=0, description="The search turn lasts at most this long (and at most one turn), in seconds."
+    )
+    operator_search_rate_deg_s: float = Field(
+        30.0, gt=0, le=100, description="Yaw rate of the search turn, in deg/s."
+    )
+    operator_lost_land_s: float = Field(
+        30.0, gt=0, description="Operator not seen this long while flying: land (latched), in seconds."
+    )
 
     @model_validator(mode="after")
     def _ordered(self) -> WatchdogConfig:
@@ -368,6 +410,8 @@ class WatchdogConfig(_Model):
             raise ValueError("video_land_s must exceed video_hover_s")
         if self.battery_land_pct > self.battery_warn_pct:
             raise ValueError("battery_land_pct must not exceed battery_warn_pct")
+        if self.operator_lost_land_s <= self.operator_search_s:
+            raise ValueError("operator_lost_land_s must exceed operator_search_s")
         return self
 
 

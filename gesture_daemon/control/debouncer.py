@@ -1,7 +1,7 @@
 """The gesture debouncer: raw classifier verdicts in, one stable gesture (with its onset) out.
 
 Owns: the K-of-N window over classified frames, which frames count, the stable gesture, its onset
-time and episode number, the operator-distance estimate. Must not: know about flight phases,
+time and episode number, the operator-distance and operator-bearing estimates. Must not: know about flight phases,
 mapping, sockets, OpenCV or clocks (time is passed in).
 
 Theory of operation
@@ -73,6 +73,7 @@ class GestureChange:
     episode: int
     score: float | None = None
     distance_m: float | None = None
+    bearing_deg: float | None = None
 
 
 @dataclass(frozen=True)
@@ -81,6 +82,7 @@ class _Entry:
     gesture: str | None  # the gesture this result counts for, or None
     distance_m: float | None
     score: float
+    bearing_deg: float | None = None
 
 
 class Debouncer:
@@ -101,6 +103,7 @@ class Debouncer:
         self._stable: StableGesture | None = None
         self._episode = 0
         self._last_result_s: float | None = None
+        self._last_counted: tuple[float, float | None] | None = None
         self.counted = 0
         """Results that counted for a gesture."""
         self.not_counted: dict[str, int] = {"no_hand": 0, "unknown_gesture": 0, "low_score": 0, "distance": 0}
@@ -171,15 +174,27 @@ class Debouncer:
         return gesture
 
     def add(
-        self, gesture: str | None, score: float, distance_m: float | None, now: float
+        self,
+        gesture: str | None,
+        score: float,
+        distance_m: float | None,
+        now: float,
+        bearing_deg: float | None = None,
     ) -> list[GestureChange]:
-        """Add one fresh classifier result at ``now``; return the stable-gesture changes it caused."""
+        """Add one fresh classifier result at ``now``; return the stable-gesture changes it caused.
+
+        ``bearing_deg`` (where the hand is in the picture) is kept with a result that counts."""
         changes = self.expire(now)
         if self._last_result_s is not None and now - self._last_result_s >= self.lost_after_s - TIME_EPS_S:
             self._window.clear()
         self._last_result_s = now
         counted = self._classify(gesture, score, distance_m)
-        entry = _Entry(now, counted, distance_m if counted is not None else None, score)
+        bearing = bearing_deg if counted is not None and bearing_deg is not None else None
+        if bearing is not None and not math.isfinite(bearing):
+            bearing = None
+        entry = _Entry(now, counted, distance_m if counted is not None else None, score, bearing)
+        if counted is not None:
+            self._last_counted = (now, bearing)
         self._window.append(entry)
 
         counts: dict[str, int] = {}
@@ -217,6 +232,7 @@ class Debouncer:
                     self._episode,
                     score=score if counted == winner else None,
                     distance_m=self._median_distance(winner),
+                    bearing_deg=self._median_bearing(winner),
                 )
             )
         return changes
@@ -262,3 +278,31 @@ class Debouncer:
         if len(counted) < self.k or now - counted[-1].time_s >= self.lost_after_s - TIME_EPS_S:
             return None
         return self._median_distance()
+
+    def _median_bearing(self, gesture: str | None = None) -> float | None:
+        bs = [
+            e.bearing_deg
+            for e in self._window
+            if e.bearing_deg is not None and (gesture is None or e.gesture == gesture)
+        ]
+        return statistics.median(bs) if bs else None
+
+    def operator_bearing_deg(self, now: float) -> float | None:
+        """The operator's bearing: the median bearing of the stable gesture's results in the window
+        (of all counted results while nothing is stable), under the same conditions as
+        ``operator_distance_m``; otherwise None. The median keeps a stray detection elsewhere in the
+        picture from pulling the estimate."""
+        if self.operator_distance_m(now) is None:
+            return None
+        stable = self._stable
+        if stable is not None:
+            b = self._median_bearing(stable.gesture)
+            if b is not None:
+                return b
+        return self._median_bearing()
+
+    @property
+    def last_counted(self) -> tuple[float, float | None] | None:
+        """``(time_s, bearing_deg)`` of the newest result that counted for any gesture (kept when
+        the window is emptied), or None before the first: where and when the operator was last seen."""
+        return self._last_counted

@@ -154,6 +154,8 @@ class ClassifierResult:
 
     ``gesture`` is ``None`` when no hand was found. ``frame_age_s`` is the age of the frame (since it
     arrived) when this result is fed; results older than ``video.max_frame_age_s`` are never acted on.
+    ``bearing_deg`` is where the operator is in the picture (``vision.detection``: degrees from the
+    camera's axis, positive to the drone's right), ``None`` when unknown.
     """
 
     frame_number: int
@@ -161,6 +163,7 @@ class ClassifierResult:
     score: float = 0.0
     distance_m: float | None = None
     frame_age_s: float = 0.0
+    bearing_deg: float | None = None
 
 
 @dataclass(frozen=True)

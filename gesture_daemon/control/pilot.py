@@ -16,7 +16,16 @@ Each poll: (1) age the debouncer, (2) time-driven flight transitions, (3) watchd
 verdict requests landing), (4) the operator's command from the stable gesture, (5) the picture
 countdown and the shutdown deadline, (6) the outputs. Motion is sent only while the flight phase is
 FLYING in a steady drone state and nobody is shutting down; a BACK_OFF or DESCEND verdict commands
-its own motion, a HOVER or LAND verdict commands none, and only a NONE verdict lets the operator move.
+its own motion, a SEARCH verdict the search turn (``control.yaw.search_yaw``), a HOVER or LAND
+verdict commands none, and only a NONE verdict lets the operator move.
+
+Keeping the operator in view (``control.yaw``). Under a NONE or BACK_OFF verdict, in steady flight,
+the yaw law turns the drone toward the operator's bearing (the debouncer's median of the steady
+gesture's results); its yaw is added to whatever else is commanded, and a yaw alone is sent as a
+PCMD with only yaw (a bearing inside the dead band sends plain hover). Anything else (not seen, a
+failsafe, shutting down) stops the turn at once. With the yaw law on, left/right are an *orbit*:
+besides the roll, the pitch holds the distance the operator had when the hold began
+(``control.yaw.orbit_pitch``), so the drone circles the operator with the camera on them.
 
 Mapping. In phase LANDED the ``landed`` table applies, in TAKING_OFF and FLYING the ``flying`` table;
 in LANDING every gesture is refused (land latches). A gesture's bindings are sorted by ``hold_s``; the
@@ -76,6 +85,7 @@ from gesture_daemon.control.events import (
 )
 from gesture_daemon.control.flight import FlightMachine, FlightPhase
 from gesture_daemon.control.watchdog import FailsafeAction, Watchdog, WatchdogInputs, WatchdogVerdict
+from gesture_daemon.control.yaw import YawLaw, YawParams, orbit_pitch, search_yaw
 from gesture_daemon.errors import InternalError
 
 Motion = tuple[float, float, float, float]
@@ -162,6 +172,9 @@ class Pilot:
         )
         self._watchdog = Watchdog(settings.watchdog, c)
         self._flight = FlightMachine(c.takeoff_timeout_s)
+        self._yaw = YawLaw(YawParams.from_settings(settings))
+        self._yawing = False
+        self._orbit: tuple[int, float | None] | None = None
         self._logs: deque[LogEvent] = deque(maxlen=MAX_PENDING_LOGS)
         self._leds: deque[LedRequest] = deque(maxlen=MAX_PENDING_LEDS)
         self._last_now = -math.inf
@@ -223,6 +236,11 @@ class Pilot:
         return self._debouncer
 
     @property
+    def yaw(self) -> YawLaw:
+        """The yaw law (read ``rate_deg_s`` and ``smoothed_bearing_deg``)."""
+        return self._yaw
+
+    @property
     def watchdog(self) -> Watchdog:
         """The watchdog (read ``active`` and ``trigger_counts``)."""
         return self._watchdog
@@ -271,11 +289,27 @@ class Pilot:
                     episode=ch.episode,
                     score=ch.score,
                     distance_m=None if ch.distance_m is None else round(ch.distance_m, 3),
+                    bearing_deg=None if ch.bearing_deg is None else round(ch.bearing_deg, 1),
                 )
-            elif ch.kind == "released":
-                self._log("gesture_released", ch.time_s, gesture=ch.gesture, held_s=round(ch.held_s, 3))
+                continue
+            seen = self._debouncer.last_counted
+            bearing = None if seen is None or seen[1] is None else round(seen[1], 1)
+            if ch.kind == "released":
+                self._log(
+                    "gesture_released",
+                    ch.time_s,
+                    gesture=ch.gesture,
+                    held_s=round(ch.held_s, 3),
+                    bearing_deg=bearing,
+                )
             else:
-                self._log("operator_lost", ch.time_s, gesture=ch.gesture, held_s=round(ch.held_s, 3))
+                self._log(
+                    "operator_lost",
+                    ch.time_s,
+                    gesture=ch.gesture,
+                    held_s=round(ch.held_s, 3),
+                    bearing_deg=bearing,
+                )
                 self._disarm(ch.time_s, "operator_lost")
 
     def _armed(self, stable: StableGesture | None) -> bool:
@@ -336,7 +370,9 @@ class Pilot:
             )
             return
         self._last_result_s = now
-        self._gesture_logs(self._debouncer.add(result.gesture, result.score, result.distance_m, now))
+        self._gesture_logs(
+            self._debouncer.add(result.gesture, result.score, result.distance_m, now, result.bearing_deg)
+        )
         self._absent_since_disarm |= self._debouncer.absent_gestures()
 
     def _on_shutdown(self, event: ShutdownRequested, now: float) -> None:
@@ -377,6 +413,7 @@ class Pilot:
             release_k=c.debounce_release_k,
         )
         self._watchdog.configure(s.watchdog, c)
+        self._yaw.configure(YawParams.from_settings(s))
         self._flight.takeoff_timeout_s = c.takeoff_timeout_s
         # A gesture held across the reload must not fire a discrete binding of the new mapping.
         stable = self._debouncer.stable
@@ -399,6 +436,7 @@ class Pilot:
         prev = self._flight.phase
         self._flight_logs(prev, self._flight.tick(now), now)
 
+        seen = self._debouncer.last_counted
         verdict, wlogs = self._watchdog.evaluate(
             WatchdogInputs(
                 now_s=now,
@@ -409,6 +447,8 @@ class Pilot:
                 last_result_s=self._last_result_s,
                 airborne_since_s=self._flight.airborne_since_s,
                 operator_distance_m=self._debouncer.operator_distance_m(now),
+                last_operator_s=None if seen is None else seen[0],
+                last_operator_bearing_deg=None if seen is None else seen[1],
             )
         )
         self._push(*wlogs)
@@ -449,15 +489,48 @@ class Pilot:
                 self._finish(now, "timeout")
 
         motion: Motion | None = None
+        bearing: float | None = None
         if self._flight.steady and not self.shutting_down:
             speed = self.settings.control.motion_speed
             if verdict.action is FailsafeAction.BACK_OFF:
                 motion = (0.0, speed, 0.0, 0.0)
             elif verdict.action is FailsafeAction.DESCEND:
                 motion = (0.0, 0.0, -speed, 0.0)
+            elif verdict.action is FailsafeAction.SEARCH:
+                w = self.settings.watchdog
+                last = None if seen is None else seen[1]
+                yaw = search_yaw(last, w.operator_search_rate_deg_s, self._yaw.params.full_scale_deg_s)
+                motion = (0.0, 0.0, 0.0, yaw)
             elif verdict.action is FailsafeAction.NONE:
                 motion = operator_motion
+            if verdict.action in (FailsafeAction.NONE, FailsafeAction.BACK_OFF):
+                bearing = self._fresh_bearing(now)
+        yaw = self._yaw.update(now, bearing)
+        if yaw != 0.0:
+            roll, pitch, gaz, _ = motion if motion is not None else (0.0, 0.0, 0.0, 0.0)
+            motion = (roll, pitch, gaz, round(yaw, 3))
+        self._log_yaw(now, yaw != 0.0)
         return self._decision(now, motion, active, picture, stable)
+
+    def _fresh_bearing(self, now: float) -> float | None:
+        """The operator's bearing to steer on: the debouncer's estimate, if its newest sighting is
+        younger than ``control.yaw_bearing_max_age_s``."""
+        seen = self._debouncer.last_counted
+        if seen is None or now - seen[0] > self._yaw.params.bearing_max_age_s:
+            return None
+        return self._debouncer.operator_bearing_deg(now)
+
+    def _log_yaw(self, now: float, yawing: bool) -> None:
+        if yawing == self._yawing:
+            return
+        self._yawing = yawing
+        b = self._yaw.smoothed_bearing_deg
+        self._log(
+            "operator_centring_started" if yawing else "operator_centring_stopped",
+            now,
+            bearing_deg=None if b is None else round(b, 1),
+            yaw_rate_deg_s=round(self._yaw.rate_deg_s, 1),
+        )
 
     def _decision(
         self,
@@ -670,10 +743,20 @@ class Pilot:
     def _motion_for(self, cmd: Command, now: float) -> Motion | None:
         c = self.settings.control
         s = c.motion_speed
-        if cmd is Command.LEFT:
-            return (-s, 0.0, 0.0, 0.0)
-        if cmd is Command.RIGHT:
-            return (s, 0.0, 0.0, 0.0)
+        if cmd in (Command.LEFT, Command.RIGHT):
+            roll = -s if cmd is Command.LEFT else s
+            if not c.yaw_enabled:
+                return (roll, 0.0, 0.0, 0.0)
+            # An orbit: hold the distance the operator had when this hold began.
+            d = self._debouncer.operator_distance_m(now)
+            episode = self._episode if self._episode is not None else -1
+            if self._orbit is None or self._orbit[0] != episode:
+                self._orbit = (episode, None)
+            if self._orbit[1] is None and d is not None:
+                self._orbit = (episode, d)
+                self._log("orbit_started", now, command=cmd.value, distance_m=round(d, 3))
+            pitch = orbit_pitch(d, self._orbit[1], c.orbit_gain_per_m, s)
+            return (roll, round(pitch, 3), 0.0, 0.0)
         if cmd is Command.FORWARD:
             return (0.0, -s, 0.0, 0.0)
         if cmd is Command.BACK:

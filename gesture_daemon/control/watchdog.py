@@ -6,7 +6,9 @@ operator commands, talk to sockets or read a clock (``evaluate`` gets the time i
 
 Theory of operation
 -------------------
-Actions are ordered ``NONE < BACK_OFF < HOVER < DESCEND < LAND``. Backing off needs a fresh view of
+Actions are ordered ``NONE < SEARCH < BACK_OFF < HOVER < DESCEND < LAND``. SEARCH (a slow turn
+looking for a lost operator, decided by ``control.yaw.search_yaw``) is the mildest motion and only
+happens when nothing else is wrong. Backing off needs a fresh view of
 the operator, so anything that blinds us (hover) beats it; descending only moves away from the
 ceiling and stays bounded by the drone's own ground sensing, so it beats hover; landing beats all.
 Each rule is evaluated every tick from the inputs; the verdict is the most severe action among the
@@ -31,6 +33,12 @@ the drone is on the ground. Timers start at the first ``DroneStatus`` (the pilot
 | drone_fault        | MOTORS or SOFTWARE_FAULT bit                          | LAND (latched) | drone landed and both bits clear |
 | drone_com_lost     | COM_LOST bit                                          | HOVER    | bit clear |
 | pipeline_stall     | *air*: no fresh classifier result for ``pipeline_stall_s`` | HOVER | a fresh result arrives, or on the ground |
+| operator_search    | *air*: operator not seen for ``operator_search_s``    | SEARCH for ``min(operator_search_max_s, one turn)``, then HOVER | the operator is seen, or on the ground |
+| operator_lost_land | *air*: operator not seen for ``operator_lost_land_s`` | LAND (latched) | drone landed |
+
+"Seen" is the newest classifier result that counted for a gesture (``last_operator_s``); the
+operator's silence is measured from the latest of that, the take-off (``airborne_since_s``) and the
+start, so a drone found flying gives its operator the full time.
 
 Battery and altitude rules ignore statuses without those fields (no demo option). Status rules use
 the last status received, even while navdata is silent (the navdata rules cover that).
@@ -43,7 +51,9 @@ from dataclasses import dataclass
 from enum import IntEnum
 
 from gesture_daemon.config import ControlConfig, WatchdogConfig
+from gesture_daemon.control.debouncer import TIME_EPS_S
 from gesture_daemon.control.events import DroneStatus, LogEvent
+from gesture_daemon.control.yaw import search_duration_s
 
 BATTERY_WARN_HYSTERESIS_PCT = 2.0
 """The battery warning clears this many percentage points above ``battery_warn_pct``."""
@@ -56,10 +66,11 @@ class FailsafeAction(IntEnum):
     """Failsafe actions, least to most severe."""
 
     NONE = 0
-    BACK_OFF = 1
-    HOVER = 2
-    DESCEND = 3
-    LAND = 4
+    SEARCH = 1
+    BACK_OFF = 2
+    HOVER = 3
+    DESCEND = 4
+    LAND = 5
 
     @property
     def label(self) -> str:
@@ -83,11 +94,13 @@ RULES: tuple[str, ...] = (
     "drone_fault",
     "drone_com_lost",
     "pipeline_stall",
+    "operator_search",
+    "operator_lost_land",
 )
 """Every rule name, in table order."""
 
 LATCHED_RULES: frozenset[str] = frozenset(
-    {"navdata_lost", "video_lost", "battery_critical", "drone_emergency", "drone_fault"}
+    {"navdata_lost", "video_lost", "battery_critical", "drone_emergency", "drone_fault", "operator_lost_land"}
 )
 
 
@@ -103,6 +116,10 @@ class WatchdogInputs:
     last_result_s: float | None
     airborne_since_s: float | None
     operator_distance_m: float | None
+    last_operator_s: float | None = None
+    """The newest result that counted for a gesture (the operator seen), None = never."""
+    last_operator_bearing_deg: float | None = None
+    """Where the operator was then (degrees, positive = the drone's right), None = unknown."""
 
 
 @dataclass(frozen=True)
@@ -315,6 +332,42 @@ class Watchdog:
             return FailsafeAction.HOVER, {"stalled_s": round(stalled, 3)}
         return None, {}
 
+    def _operator_unseen_s(self, inp: WatchdogInputs) -> float:
+        refs = [t for t in (inp.last_operator_s, inp.airborne_since_s, inp.started_s) if t is not None]
+        return inp.now_s - max(refs)
+
+    def _operator_search(
+        self, inp: WatchdogInputs, was: bool
+    ) -> tuple[FailsafeAction | None, dict[str, object]]:
+        if not _airborne(inp):
+            return None, {}
+        unseen = self._operator_unseen_s(inp)
+        c = self.config
+        if unseen < c.operator_search_s - TIME_EPS_S:
+            return None, ({"unseen_s": round(unseen, 3)} if was else {})
+        b = inp.last_operator_bearing_deg
+        detail: dict[str, object] = {
+            "unseen_s": round(unseen, 3),
+            "side": "left" if b is not None and b < 0 else "right",
+            "last_bearing_deg": None if b is None else round(b, 1),
+        }
+        turn_s = search_duration_s(c.operator_search_max_s, c.operator_search_rate_deg_s)
+        if unseen < c.operator_search_s + turn_s:
+            return FailsafeAction.SEARCH, detail
+        return FailsafeAction.HOVER, detail
+
+    def _operator_lost_land(
+        self, inp: WatchdogInputs, was: bool
+    ) -> tuple[FailsafeAction | None, dict[str, object]]:
+        if was:
+            return (None, {}) if _landed(inp) else (FailsafeAction.LAND, {})
+        if not _airborne(inp):
+            return None, {}
+        unseen = self._operator_unseen_s(inp)
+        if unseen >= self.config.operator_lost_land_s - TIME_EPS_S:
+            return FailsafeAction.LAND, {"unseen_s": round(unseen, 3)}
+        return None, {}
+
 
 def _airborne(inp: WatchdogInputs) -> bool:
     return inp.status is not None and inp.status.airborne
@@ -339,4 +392,6 @@ _RULE_FUNCS: dict[str, _RuleFunc] = {
     "drone_fault": Watchdog._drone_fault,
     "drone_com_lost": Watchdog._drone_com_lost,
     "pipeline_stall": Watchdog._pipeline_stall,
+    "operator_search": Watchdog._operator_search,
+    "operator_lost_land": Watchdog._operator_lost_land,
 }

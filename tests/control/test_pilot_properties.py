@@ -100,14 +100,20 @@ others = st.builds(Other, kind=st.sampled_from(["shutdown", "reload"]), which=st
 steps = st.lists(st.one_of(holds, holds, holds, holds, holds, others), min_size=1, max_size=16)
 
 
-def expected_motions(cmd: Command, speed: float) -> set[tuple[float, float, float, float]]:
-    return {
-        Command.LEFT: {(-speed, 0.0, 0.0, 0.0)},
-        Command.RIGHT: {(speed, 0.0, 0.0, 0.0)},
-        Command.FORWARD: {(0.0, -speed, 0.0, 0.0)},
-        Command.BACK: {(0.0, speed, 0.0, 0.0)},
-        Command.STANDOFF: {(0.0, -speed, 0.0, 0.0), (0.0, speed, 0.0, 0.0)},
-    }[cmd]
+def motion_allowed(cmd: Command, motion: tuple[float, float, float, float], speed: float) -> bool:
+    """The operator's motion for ``cmd`` (no bearings are fed here, so never a yaw); left and right
+    are an orbit: their roll, plus a pitch of at most ``speed`` holding the distance."""
+    if cmd in (Command.LEFT, Command.RIGHT):
+        roll = -speed if cmd is Command.LEFT else speed
+        return motion[0] == roll and abs(motion[1]) <= speed + 1e-9 and motion[2:] == (0.0, 0.0)
+    return (
+        motion
+        in {
+            Command.FORWARD: {(0.0, -speed, 0.0, 0.0)},
+            Command.BACK: {(0.0, speed, 0.0, 0.0)},
+            Command.STANDOFF: {(0.0, -speed, 0.0, 0.0), (0.0, speed, 0.0, 0.0)},
+        }[cmd]
+    )
 
 
 class Checker:
@@ -138,12 +144,14 @@ class Checker:
                 assert d.motion == (0.0, speed, 0.0, 0.0)
             elif d.failsafe is FailsafeAction.DESCEND:
                 assert d.motion == (0.0, 0.0, -speed, 0.0)
+            elif d.failsafe is FailsafeAction.SEARCH:
+                assert d.motion[:3] == (0.0, 0.0, 0.0) and d.motion[3] != 0.0
             else:
                 assert d.failsafe is FailsafeAction.NONE
                 assert d.armed and d.gesture is not None and d.active_command in MOTION_COMMANDS
                 bound = {b.command for b in s.control.mapping.get("flying", {}).get(d.gesture, [])}
                 assert d.active_command in bound
-                assert d.motion in expected_motions(d.active_command, speed)
+                assert motion_allowed(d.active_command, d.motion, speed), d.motion
         for e in d.log:
             if e.event == "command_accepted" and e.fields["command"] == "takeoff":
                 assert e.fields["phase"] == "landed"

@@ -26,6 +26,8 @@ def healthy(now: float, status: DroneStatus = AIR, **kw: object) -> WatchdogInpu
         last_result_s=now,
         airborne_since_s=0.0 if status.airborne else None,
         operator_distance_m=1.2,
+        last_operator_s=now,
+        last_operator_bearing_deg=0.0,
     )
     return replace(base, **kw)  # type: ignore[arg-type]
 
@@ -47,7 +49,7 @@ def test_healthy_inputs_trigger_nothing(wd: Watchdog) -> None:
 
 
 def test_action_order() -> None:
-    order = [FailsafeAction.NONE, FailsafeAction.BACK_OFF, FailsafeAction.HOVER]
+    order = [FailsafeAction.NONE, FailsafeAction.SEARCH, FailsafeAction.BACK_OFF, FailsafeAction.HOVER]
     order += [FailsafeAction.DESCEND, FailsafeAction.LAND]
     assert sorted(order) == order
 
