@@ -323,6 +323,7 @@ class Daemon:
                 score=0.0 if det is None else float(det.score),
                 distance_m=None if det is None else float(det.distance_m),
                 frame_age_s=now - result.arrival_s,
+                bearing_deg=None if det is None else float(det.bearing_deg),
             ),
             now,
         )
@@ -361,7 +362,9 @@ class Daemon:
             motion = None
         commands.append(at.ref(takeoff=decision.takeoff_bit, emergency=decision.emergency_bit))
         commands.append(pcmd)
-        wire = (decision.takeoff_bit, decision.emergency_bit, None if motion is None else tuple(motion))
+        # Logged when a bit or an axis changes by a step of 0.1: the centring yaw varies every tick.
+        coarse = None if motion is None else tuple(round(v, 1) for v in motion)
+        wire = (decision.takeoff_bit, decision.emergency_bit, coarse)
         if wire != self._last_wire:
             self._last_wire = wire
             self.log.info(
@@ -470,6 +473,8 @@ class Daemon:
             "y_m": round(state["y_m"], 3),
             "z_m": round(state["z_m"], 3),
             "operator_distance_m": round(state["operator_distance_m"], 3),
+            "heading_deg": round(state.get("psi_deg", 0.0), 1),
+            "operator_bearing_deg": round(state.get("operator_bearing_deg", 0.0), 1),
         }
         self.sim_track.append(point)
         if self._narrator is None:

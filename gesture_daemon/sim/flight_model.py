@@ -247,6 +247,13 @@ class FlightModel:
         k = distance_m / horizontal
         self._state = replace(s, x_m=s.x_m * k, y_m=s.y_m * k)
 
+    def operator_steps_aside(self, lateral_m: float) -> None:
+        """The operator takes a step of ``lateral_m`` across the drone's view (positive = to the
+        drone's right); the drone itself stays where it is, so the operator's bearing changes."""
+        s = self._state
+        rx, ry = math.cos(s.psi_rad), math.sin(s.psi_rad)
+        self._state = replace(s, x_m=s.x_m - lateral_m * rx, y_m=s.y_m - lateral_m * ry)
+
     def _to(self, phase: Phase, reason: str, **changes: object) -> list[tuple[Phase, Phase, str]]:
         old = self._state.phase
         if old is phase:

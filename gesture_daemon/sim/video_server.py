@@ -35,16 +35,25 @@ FPS = 30
 GOP = 15
 WRITE_BUFFER_LIMIT = 256 * 1024
 SOCKET_SNDBUF = 64 * 1024  # a small kernel queue, like the drone's, so a slow reader shows up as drops
-HALF_FOV_DEG = 40.0
+BEHIND_DEG = 90.0
+"""An operator at this bearing or more is behind the camera: not drawn at all. Nearer the axis they
+are drawn at their bearing, so they leave the picture at its edge (about 42° for the 92° diagonal
+lens at 16:9)."""
 SCENARIO_TO_SYNTH_LIGHTING = {"well": "well_lit", "dim": "dim"}
-"""Scenario files say ``well``/``dim``; the renderer calls them ``well_lit``/``dim``."""  # the operator leaves the picture beyond this bearing (92° diagonal, 16:9)
+"""Scenario files say ``well``/``dim``; the renderer calls them ``well_lit``/``dim``."""
 
 
 class FrameSource(Protocol):
     """Renders the front camera's picture of the operator (``synth.live.OperatorCamera`` fits)."""
 
     def frame(
-        self, gesture: str, lighting: str, background: str, distance_m: float, t_s: float
+        self,
+        gesture: str,
+        lighting: str,
+        background: str,
+        distance_m: float,
+        t_s: float,
+        bearing_deg: float = 0.0,
     ) -> npt.NDArray[np.uint8]: ...
 
 
@@ -191,7 +200,7 @@ class VideoServer:
                 on_grid = frame_number % GOP == 0 if last_gop is None else gop_index != last_gop
                 last_gop = gop_index
                 view = self._view()
-                gesture = view.gesture if abs(view.bearing_deg) <= HALF_FOV_DEG else "none"
+                gesture = view.gesture if abs(view.bearing_deg) < BEHIND_DEG else "none"
                 t_s = now - self._boot_s()
                 # The shield keeps a cancelled stream from closing the encoder under the worker thread.
                 pending = loop.run_in_executor(
@@ -281,7 +290,10 @@ def _late_write(writer: asyncio.StreamWriter, data: bytes) -> None:
 def _render_and_encode(
     camera: FrameSource, encoder: H264Encoder, gesture: str, view: CameraView, t_s: float, force_idr: bool
 ) -> EncodedFrame:
-    distance = view.distance_m if math.isfinite(view.distance_m) and view.distance_m > 0.05 else 0.05
+    bearing = view.bearing_deg if math.isfinite(view.bearing_deg) else 0.0
+    # Off the axis the hand's depth (what its size in the picture shows) is distance x cos(bearing).
+    depth = view.distance_m * math.cos(math.radians(min(abs(bearing), 89.0)))
+    distance = depth if math.isfinite(depth) and depth > 0.05 else 0.05
     lighting = SCENARIO_TO_SYNTH_LIGHTING.get(view.lighting, view.lighting)
-    image = camera.frame(gesture, lighting, view.background, distance, t_s)
+    image = camera.frame(gesture, lighting, view.background, distance, t_s, bearing_deg=bearing)
     return encoder.encode(image, force_idr=force_idr)

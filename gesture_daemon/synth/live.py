@@ -2,8 +2,9 @@
 
 Owns: :class:`OperatorCamera`, which caches one toned background per (lighting, background) and one
 hand sprite per (gesture, lighting, background, distance bucket), then per frame scales the sprite
-to the exact distance, sways it a little with time, pastes it and adds sensor noise from a small
-precomputed bank. Must not: open sockets, read clocks (time is the ``t_s`` argument), or encode video
+to the exact distance, sways it a little with time, pastes it where the operator's bearing puts
+them (``focal * tan(bearing)`` off the centre, so an operator off to the side leaves the picture at
+its edge) and adds sensor noise from a small precomputed bank. Must not: open sockets, read clocks (time is the ``t_s`` argument), or encode video
 (the simulator's video server does that).
 
 Each frame is a pure function of its arguments and the camera's seed.
@@ -20,6 +21,7 @@ import numpy as np
 
 from gesture_daemon.config import GESTURES
 from gesture_daemon.logs import get_logger
+from gesture_daemon.synth.camera import focal_px
 from gesture_daemon.synth.render import (
     OTHER_POSES,
     SceneSpec,
@@ -35,6 +37,8 @@ BUCKET_RATIO = 1.5
 MIN_DISTANCE_M = 0.2
 MAX_DISTANCE_M = 8.0
 NOISE_BANK = 8
+MAX_BEARING_DEG = 80.0
+"""Bearings are clamped to this for the offset (far outside the picture either way)."""
 PAD_FRACTION = 0.3
 """Where a sprite touches the frame edge it is extended by this fraction of the frame (edge pixels
 repeated: the arm and torso simply continue), so rescaling and sway never open a gap."""
@@ -222,9 +226,16 @@ class OperatorCamera:
     # -- frames ------------------------------------------------------------------------------
 
     def render(
-        self, gesture: str | None, lighting: str, background: str, distance_m: float, t_s: float
+        self,
+        gesture: str | None,
+        lighting: str,
+        background: str,
+        distance_m: float,
+        t_s: float,
+        bearing_deg: float = 0.0,
     ) -> LiveFrame:
-        """One frame and its hand box."""
+        """One frame and its hand box. ``bearing_deg`` is where the operator stands seen from the
+        camera (positive = right of the picture); at 0 the hand is centred."""
         if lighting not in LIGHTINGS:
             raise SceneSpecError(f"unknown lighting {lighting!r}; expected one of {', '.join(LIGHTINGS)}")
         if background not in BACKGROUNDS:
@@ -241,7 +252,7 @@ class OperatorCamera:
             bucket = self._bucket(d)
             sprite = self._sprite(g, lighting, background, bucket)
             if sprite is not None:
-                box = self._paste(img, sprite, BUCKET_RATIO**bucket / d, t_s)
+                box = self._paste(img, sprite, BUCKET_RATIO**bucket / d, t_s, self._offset_px(bearing_deg))
         k = math.floor(t_s * 30.0) % NOISE_BANK if math.isfinite(t_s) else 0
         out = img.astype(np.int16)
         out += bd.noise[k]
@@ -249,13 +260,27 @@ class OperatorCamera:
         return LiveFrame(out.astype(np.uint8), box)
 
     def frame(
-        self, gesture: str | None, lighting: str, background: str, distance_m: float, t_s: float
+        self,
+        gesture: str | None,
+        lighting: str,
+        background: str,
+        distance_m: float,
+        t_s: float,
+        bearing_deg: float = 0.0,
     ) -> np.ndarray:
-        """BGR uint8 (height, width, 3): the operator showing ``gesture`` at ``distance_m``, at time ``t_s``."""
-        return self.render(gesture, lighting, background, distance_m, t_s).image
+        """BGR uint8 (height, width, 3): the operator showing ``gesture`` at ``distance_m`` and
+        ``bearing_deg``, at time ``t_s``."""
+        return self.render(gesture, lighting, background, distance_m, t_s, bearing_deg).image
+
+    def _offset_px(self, bearing_deg: float) -> float:
+        """Horizontal offset of the operator from the picture's centre at this bearing, in pixels."""
+        if not math.isfinite(bearing_deg):
+            return 0.0
+        b = max(-MAX_BEARING_DEG, min(MAX_BEARING_DEG, bearing_deg))
+        return focal_px(self.width, self.height) * math.tan(math.radians(b))
 
     def _paste(
-        self, img: np.ndarray, sp: _Sprite, scale: float, t_s: float
+        self, img: np.ndarray, sp: _Sprite, scale: float, t_s: float, offset_px: float = 0.0
     ) -> tuple[int, int, int, int] | None:
         t = t_s if math.isfinite(t_s) else 0.0
         size = sp.box[3] if sp.box is not None else 40.0
@@ -264,7 +289,7 @@ class OperatorCamera:
         )
         sway_y = 0.03 * size * math.sin(2 * math.pi * 0.23 * t + 1.0)
         # affine map sprite → frame: scale about the sprite anchor, which lands on the frame anchor + sway
-        fx = self.anchor[0] * self.width + sway_x
+        fx = self.anchor[0] * self.width + sway_x + offset_px
         fy = self.anchor[1] * self.height + sway_y
         m = np.array([[scale, 0.0, fx - scale * sp.anchor[0]], [0.0, scale, fy - scale * sp.anchor[1]]])
         sh, sw = sp.alpha.shape[:2]

@@ -131,6 +131,30 @@ def test_yaw_rate_and_direction() -> None:
     assert m.operator_bearing_rad() < 0  # turned right: the operator is now to the left
 
 
+def test_heading_follows_yaw_and_roll_moves_along_the_new_right() -> None:
+    m = airborne()
+    lim = Limits(control_yaw_rad_s=1.0)
+    run(m, 1.0, FlightInputs(takeoff=True, pcmd=Pcmd(True, 0.0, 0.0, 0.0, 0.5), limits=lim))
+    psi = m.state.psi_rad
+    x0, y0 = m.state.x_m, m.state.y_m
+    run(m, 2.0, FlightInputs(takeoff=True, pcmd=Pcmd(True, 0.3, 0.0, 0.0, 0.0), limits=lim))
+    dx, dy = m.state.x_m - x0, m.state.y_m - y0
+    assert m.state.psi_rad == pytest.approx(psi, abs=0.01)  # no yaw asked: the heading stays
+    assert math.atan2(dy, dx) == pytest.approx(psi, abs=0.05)  # along (cos psi, sin psi): its right
+
+
+def test_operator_stepping_aside_changes_the_bearing_not_the_drone() -> None:
+    m = airborne()
+    z = m.state.z_m
+    m.operator_steps_aside(0.5)
+    assert math.degrees(m.operator_bearing_rad()) == pytest.approx(
+        math.degrees(math.atan2(0.5, 2.0)), abs=0.5
+    )
+    assert m.state.z_m == z
+    m.operator_steps_aside(-1.0)
+    assert m.operator_bearing_rad() < 0
+
+
 def test_hover_flag_zero_brakes_to_a_standstill() -> None:
     m = airborne()
     run(m, 2.0, FlightInputs(takeoff=True, pcmd=Pcmd(True, 0.0, -1.0, 0.0, 0.0)))

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -66,3 +68,17 @@ def test_bad_arguments() -> None:
     # distances outside the plausible range are clamped, never an error
     assert cam.frame("palm", "well_lit", "clear", float("inf"), 0.0).shape == (360, 640, 3)
     assert cam.frame("palm", "well_lit", "clear", 0.01, float("nan")).shape == (360, 640, 3)
+
+
+def test_operator_drawn_at_their_bearing_and_leaving_at_the_edge() -> None:
+    cam = OperatorCamera(640, 360, seed=3)
+    focal = camera.focal_px(640, 360)
+    centres = {}
+    for b in (-30.0, -10.0, 0.0, 10.0, 30.0):
+        box = cam.render("palm", "well_lit", "clear", 1.2, 0.0, bearing_deg=b).box
+        assert box is not None
+        centres[b] = box[0] + box[2] / 2.0
+    for b, x in centres.items():
+        assert x - 320.0 == pytest.approx(focal * math.tan(math.radians(b)), abs=6.0), (b, x)
+    assert cam.render("palm", "well_lit", "clear", 1.2, 0.0, bearing_deg=55.0).box is None
+    assert cam.render("palm", "well_lit", "clear", 1.2, 0.0, bearing_deg=-55.0).box is None
