@@ -1,0 +1,198 @@
+# The 10-minute random flight (benchmarks/random_flight.py make --seed 13): 166 random gesture
+# steps after the take-off and 21 link faults. Run by hand (long); read the figures with
+# benchmarks/random_flight.py report.
+start_on: connect
+operator_distance_m: 1.5
+lighting: well
+background: clear
+end: 600.0
+steps:
+- {at: 2.0, gesture: palm, hold: 2.5}
+- {at: 8.0, gesture: little_finger, hold: 3.1}
+- {at: 12.1, gesture: other, hold: 1.6}
+- {at: 14.8, gesture: go, hold: 1.7}
+- {at: 19.0, gesture: go, hold: 2.6}
+- {at: 21.7, gesture: little_finger, hold: 2.3}
+- {at: 26.2, gesture: palm, hold: 1.0}
+- {at: 29.1, gesture: go, hold: 3.6}
+- {at: 33.5, gesture: other, hold: 3.5}
+- {at: 37.8, gesture: fist, hold: 3.4}
+- {at: 40.6, gesture: other, hold: 2.5}
+- {at: 44.9, gesture: palm, hold: 2.3}
+- {at: 48.0, gesture: v_shape, hold: 1.9}
+- {at: 50.5, gesture: other, hold: 3.4}
+- {at: 55.4, gesture: palm, hold: 2.7}
+- {at: 59.6, gesture: go, hold: 3.0}
+- {at: 63.0, gesture: go, hold: 1.6}
+- {at: 66.6, gesture: little_finger, hold: 2.4}
+- {at: 70.4, gesture: little_finger, hold: 1.4}
+- {at: 73.9, gesture: little_finger, hold: 1.7}
+- {at: 76.6, gesture: little_finger, hold: 1.2}
+- {at: 80.5, gesture: fist, hold: 2.2}
+- {at: 84.7, gesture: fist, hold: 1.1}
+- {at: 87.2, gesture: other, hold: 3.5}
+- {at: 91.1, gesture: go, hold: 2.2}
+- {at: 95.7, gesture: other, hold: 3.4}
+- {at: 98.4, gesture: other, hold: 2.1}
+- {at: 102.6, gesture: go, hold: 3.9}
+- {at: 106.4, gesture: none, hold: 1.6}
+- {at: 110.2, gesture: palm, hold: 2.8}
+- {at: 113.4, gesture: none, hold: 2.0}
+- {at: 116.3, gesture: go, hold: 3.1}
+- {at: 118.8, gesture: little_finger, hold: 1.2}
+- {at: 122.7, gesture: palm, hold: 2.6}
+- {at: 124.9, gesture: v_shape, hold: 2.0}
+- {at: 127.3, gesture: go, hold: 4.0}
+- {at: 129.8, gesture: little_finger, hold: 1.8}
+- {at: 133.6, gesture: go, hold: 2.4}
+- {at: 136.7, gesture: other, hold: 1.0}
+- {at: 139.8, gesture: v_shape, hold: 3.9}
+- {at: 143.4, gesture: v_shape, hold: 3.0}
+- {at: 146.3, gesture: go, hold: 2.5}
+- {at: 151.0, gesture: none, hold: 1.8}
+- {at: 155.1, gesture: other, hold: 1.8}
+- {at: 158.9, gesture: little_finger, hold: 1.7}
+- {at: 161.8, gesture: little_finger, hold: 2.1}
+- {at: 164.0, gesture: little_finger, hold: 1.3}
+- {at: 168.3, gesture: palm, hold: 1.0}
+- {at: 172.6, gesture: go, hold: 2.4}
+- {at: 176.3, gesture: little_finger, hold: 1.9}
+- {at: 179.6, gesture: go, hold: 3.6}
+- {at: 182.1, gesture: other, hold: 1.7}
+- {at: 185.1, gesture: little_finger, hold: 1.1}
+- {at: 187.5, gesture: little_finger, hold: 2.3}
+- {at: 192.1, gesture: fist, hold: 1.1}
+- {at: 195.8, gesture: go, hold: 3.4}
+- {at: 198.8, gesture: other, hold: 2.6}
+- {at: 201.3, gesture: go, hold: 1.7}
+- {at: 205.8, gesture: go, hold: 2.4}
+- {at: 209.0, gesture: little_finger, hold: 3.4}
+- {at: 211.7, gesture: none, hold: 3.0}
+- {at: 216.5, gesture: v_shape, hold: 3.8}
+- {at: 219.9, gesture: palm, hold: 2.9}
+- {at: 224.4, gesture: other, hold: 1.3}
+- {at: 226.9, gesture: v_shape, hold: 3.4}
+- {at: 230.5, gesture: little_finger, hold: 3.9}
+- {at: 233.5, gesture: go, hold: 1.2}
+- {at: 235.7, gesture: none, hold: 1.3}
+- {at: 239.8, gesture: other, hold: 4.0}
+- {at: 244.2, gesture: v_shape, hold: 2.9}
+- {at: 248.7, gesture: none, hold: 1.9}
+- {at: 253.0, gesture: go, hold: 1.9}
+- {at: 257.9, gesture: v_shape, hold: 1.8}
+- {at: 262.2, gesture: v_shape, hold: 1.0}
+- {at: 264.4, gesture: little_finger, hold: 2.0}
+- {at: 269.2, gesture: little_finger, hold: 3.6}
+- {at: 273.7, gesture: v_shape, hold: 4.0}
+- {at: 278.0, gesture: v_shape, hold: 1.8}
+- {at: 281.4, gesture: other, hold: 2.6}
+- {at: 284.1, gesture: little_finger, hold: 2.4}
+- {at: 286.8, gesture: palm, hold: 1.1}
+- {at: 291.2, gesture: go, hold: 1.3}
+- {at: 295.0, gesture: little_finger, hold: 3.7}
+- {at: 298.5, gesture: v_shape, hold: 3.5}
+- {at: 301.2, gesture: none, hold: 2.9}
+- {at: 304.6, gesture: fist, hold: 1.1}
+- {at: 309.1, gesture: go, hold: 3.5}
+- {at: 311.7, gesture: go, hold: 2.5}
+- {at: 316.4, gesture: little_finger, hold: 2.5}
+- {at: 320.3, gesture: little_finger, hold: 2.6}
+- {at: 322.4, gesture: v_shape, hold: 3.3}
+- {at: 325.5, gesture: little_finger, hold: 1.2}
+- {at: 329.6, gesture: v_shape, hold: 3.7}
+- {at: 333.8, gesture: go, hold: 3.7}
+- {at: 338.5, gesture: other, hold: 3.5}
+- {at: 342.6, gesture: none, hold: 3.0}
+- {at: 346.4, gesture: little_finger, hold: 1.4}
+- {at: 350.6, gesture: palm, hold: 1.2}
+- {at: 354.5, gesture: palm, hold: 2.5}
+- {at: 358.8, gesture: other, hold: 2.1}
+- {at: 363.2, gesture: v_shape, hold: 2.7}
+- {at: 366.5, gesture: fist, hold: 2.3}
+- {at: 371.3, gesture: little_finger, hold: 3.0}
+- {at: 376.0, gesture: palm, hold: 2.1}
+- {at: 378.4, gesture: v_shape, hold: 2.2}
+- {at: 382.8, gesture: none, hold: 4.0}
+- {at: 386.2, gesture: v_shape, hold: 2.7}
+- {at: 390.4, gesture: go, hold: 1.6}
+- {at: 392.9, gesture: little_finger, hold: 1.9}
+- {at: 397.8, gesture: little_finger, hold: 3.8}
+- {at: 400.7, gesture: little_finger, hold: 3.9}
+- {at: 403.1, gesture: go, hold: 1.4}
+- {at: 405.4, gesture: little_finger, hold: 1.6}
+- {at: 408.0, gesture: go, hold: 3.1}
+- {at: 410.3, gesture: little_finger, hold: 2.7}
+- {at: 414.9, gesture: palm, hold: 3.1}
+- {at: 419.0, gesture: none, hold: 3.6}
+- {at: 421.5, gesture: go, hold: 2.9}
+- {at: 425.1, gesture: v_shape, hold: 3.3}
+- {at: 427.7, gesture: none, hold: 2.3}
+- {at: 431.0, gesture: little_finger, hold: 1.8}
+- {at: 434.8, gesture: palm, hold: 3.7}
+- {at: 437.7, gesture: none, hold: 1.3}
+- {at: 441.7, gesture: go, hold: 3.6}
+- {at: 446.5, gesture: little_finger, hold: 3.4}
+- {at: 449.3, gesture: little_finger, hold: 1.3}
+- {at: 452.6, gesture: go, hold: 3.1}
+- {at: 456.4, gesture: v_shape, hold: 3.1}
+- {at: 459.1, gesture: little_finger, hold: 2.1}
+- {at: 461.3, gesture: other, hold: 1.3}
+- {at: 463.7, gesture: none, hold: 3.5}
+- {at: 467.1, gesture: v_shape, hold: 1.4}
+- {at: 469.2, gesture: v_shape, hold: 1.7}
+- {at: 471.7, gesture: other, hold: 1.1}
+- {at: 474.9, gesture: none, hold: 3.2}
+- {at: 477.3, gesture: none, hold: 2.7}
+- {at: 481.2, gesture: fist, hold: 3.4}
+- {at: 485.0, gesture: none, hold: 2.5}
+- {at: 488.7, gesture: other, hold: 2.9}
+- {at: 491.9, gesture: go, hold: 3.4}
+- {at: 495.0, gesture: v_shape, hold: 1.9}
+- {at: 498.6, gesture: v_shape, hold: 3.5}
+- {at: 502.4, gesture: palm, hold: 3.3}
+- {at: 505.8, gesture: v_shape, hold: 3.3}
+- {at: 510.0, gesture: none, hold: 3.7}
+- {at: 513.7, gesture: palm, hold: 1.6}
+- {at: 516.5, gesture: v_shape, hold: 2.5}
+- {at: 521.1, gesture: go, hold: 2.0}
+- {at: 525.3, gesture: v_shape, hold: 3.5}
+- {at: 527.9, gesture: none, hold: 2.3}
+- {at: 531.6, gesture: go, hold: 2.2}
+- {at: 536.0, gesture: none, hold: 2.7}
+- {at: 539.3, gesture: go, hold: 3.1}
+- {at: 542.7, gesture: none, hold: 2.8}
+- {at: 546.0, gesture: other, hold: 1.4}
+- {at: 550.8, gesture: go, hold: 3.9}
+- {at: 554.6, gesture: v_shape, hold: 3.8}
+- {at: 558.2, gesture: v_shape, hold: 1.2}
+- {at: 562.5, gesture: palm, hold: 1.7}
+- {at: 565.0, gesture: v_shape, hold: 3.8}
+- {at: 569.6, gesture: v_shape, hold: 1.1}
+- {at: 574.0, gesture: little_finger, hold: 3.2}
+- {at: 577.5, gesture: fist, hold: 1.4}
+- {at: 581.9, gesture: none, hold: 1.1}
+- {at: 585.6, gesture: little_finger, hold: 3.1}
+- {at: 590.5, gesture: palm, hold: 2.5}
+- {at: 594.3, gesture: little_finger, hold: 2.4}
+faults:
+- {at: 30.8, fault: navdata_loss, duration: 2.3, percent: 50}
+- {at: 47.5, fault: latency, duration: 1.9, channel: all, latency_ms: 40, jitter_ms: 20}
+- {at: 52.8, fault: video_stall, duration: 1.5}
+- {at: 95.4, fault: at_loss, duration: 0.9, percent: 50}
+- {at: 97.1, fault: wind, duration: 1.3, speed_m_s: 1.5, direction_deg: 90}
+- {at: 115.8, fault: video_stall, duration: 0.6}
+- {at: 118.2, fault: wind, duration: 3.9, speed_m_s: 1.3, direction_deg: 0}
+- {at: 153.3, fault: latency, duration: 2.0, channel: navdata, latency_ms: 80, jitter_ms: 20}
+- {at: 315.9, fault: at_loss, duration: 2.9, percent: 30}
+- {at: 318.0, fault: navdata_loss, duration: 1.0, percent: 30}
+- {at: 338.8, fault: wind, duration: 0.6, speed_m_s: 1.8, direction_deg: 0}
+- {at: 374.3, fault: navdata_loss, duration: 3.8, percent: 10}
+- {at: 376.6, fault: latency, duration: 3.1, channel: all, latency_ms: 150, jitter_ms: 20}
+- {at: 380.9, fault: wind, duration: 2.5, speed_m_s: 0.5, direction_deg: 0}
+- {at: 404.4, fault: video_corrupt, duration: 2.4, percent: 30, mode: payload}
+- {at: 423.8, fault: navdata_loss, duration: 3.6, percent: 50}
+- {at: 428.7, fault: navdata_loss, duration: 2.6, percent: 30}
+- {at: 429.3, fault: latency, duration: 0.9, channel: navdata, latency_ms: 40, jitter_ms: 20}
+- {at: 467.6, fault: tcp_drop}
+- {at: 525.8, fault: video_stall, duration: 2.9}
+- {at: 587.5, fault: video_stall, duration: 3.1}
