@@ -44,6 +44,9 @@ from typing import Literal
 
 from gesture_daemon.config import GESTURES
 
+BEARING_MEDIAN_OF = 3
+"""The bearing estimate is the median of this many newest results (one stray detection is ignored)."""
+
 TIME_EPS_S = 1e-9
 """Time comparisons against a limit treat differences within this as equal (float sums of ticks)."""
 
@@ -285,10 +288,11 @@ class Debouncer:
             for e in self._window
             if e.bearing_deg is not None and (gesture is None or e.gesture == gesture)
         ]
-        return statistics.median(bs) if bs else None
+        # The newest few only: the yaw steers on this, and an older bearing is a delay in its loop.
+        return statistics.median(bs[-BEARING_MEDIAN_OF:]) if bs else None
 
     def operator_bearing_deg(self, now: float) -> float | None:
-        """The operator's bearing: the median bearing of the stable gesture's results in the window
+        """The operator's bearing: the median bearing of the stable gesture's newest results
         (of all counted results while nothing is stable), under the same conditions as
         ``operator_distance_m``; otherwise None. The median keeps a stray detection elsewhere in the
         picture from pulling the estimate."""

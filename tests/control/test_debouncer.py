@@ -168,3 +168,26 @@ def test_hysteresis_gives_way_to_another_gesture_reaching_k() -> None:
 def test_release_k_above_k_is_refused() -> None:
     with pytest.raises(ValueError):
         Debouncer(k=3, n=6, min_score=0, min_distance_m=0.2, max_distance_m=4, lost_after_s=0.2, release_k=4)
+
+
+def test_bearing_is_the_median_of_the_newest_results_of_the_steady_gesture() -> None:
+    deb = make()
+    t = 10.0
+    changes = []
+    for i, b in enumerate([10.0, 11.0, 12.0, 13.0]):
+        changes += deb.add("palm", 1.0, 1.0, t + i * DT, bearing_deg=b)
+    recognized = [c for c in changes if c.kind == "recognized"]
+    assert recognized and recognized[0].bearing_deg == pytest.approx(12.0)  # median of 11, 12, 13
+    now = t + 4 * DT
+    deb.add("palm", 1.0, 1.0, now, bearing_deg=40.0)  # one stray result does not pull it
+    assert deb.operator_bearing_deg(now) == pytest.approx(13.0)
+    deb.add("fist", 1.0, 1.0, now + DT, bearing_deg=-30.0)  # another gesture's result is not palm's
+    assert deb.operator_bearing_deg(now + DT) == pytest.approx(13.0)
+    assert deb.last_counted == (pytest.approx(now + DT), -30.0)
+    # out of sight: no bearing to steer on, but where and when they were last seen is kept
+    later = now + 1.0
+    deb.expire(later)
+    assert deb.operator_bearing_deg(later) is None
+    assert deb.last_counted is not None and deb.last_counted[1] == -30.0
+    deb.add(None, 0.0, None, later, bearing_deg=5.0)  # no hand: its bearing is not the operator's
+    assert deb.last_counted[1] == -30.0

@@ -25,7 +25,7 @@ from gesture_daemon.sim.simulator import Simulator
 
 from .harness import Flight, fly, settings_for
 
-TAKEOFF = [{"at": 0.5, "gesture": "palm", "hold": 1.8}]
+TAKEOFF = [{"at": 1.0, "gesture": "palm", "hold": 2.5}]
 
 
 def _t(record: dict[str, Any]) -> float:
@@ -50,6 +50,7 @@ async def _step_aside(sim: Simulator, lateral_m: float, steps: int = 4) -> None:
 async def test_ten_go_holds_orbit_with_the_operator_in_view(tmp_path: Path) -> None:
     holds = [{"at": 8.0 + 4.5 * i, "gesture": "go", "hold": 3.0} for i in range(10)]
     scenario = {
+        "start_on": "connect",
         "end": 60,
         "operator_distance_m": 1.5,
         "steps": [*TAKEOFF, *holds, {"at": 53.5, "gesture": "fist", "hold": 2.5}],
@@ -89,6 +90,7 @@ def _settings(tmp_path: Path) -> Any:
 
 async def test_search_finds_an_operator_who_stepped_out_and_lands_when_they_stay_out(tmp_path: Path) -> None:
     scenario = {
+        "start_on": "connect",
         "end": 50,
         "operator_distance_m": 1.5,
         "steps": [*TAKEOFF, {"at": 8.0, "gesture": "palm"}, {"at": 24.0, "gesture": "none"}],
@@ -125,7 +127,12 @@ async def test_search_finds_an_operator_who_stepped_out_and_lands_when_they_stay
 
 
 async def test_sigterm_during_a_search_lands(tmp_path: Path) -> None:
-    scenario = {"end": 60, "operator_distance_m": 1.5, "steps": [*TAKEOFF, {"at": 8.0, "gesture": "palm"}]}
+    scenario = {
+        "start_on": "connect",
+        "end": 60,
+        "operator_distance_m": 1.5,
+        "steps": [*TAKEOFF, {"at": 8.0, "gesture": "palm"}],
+    }
     seen: dict[str, Any] = {}
 
     async def during(sim: Simulator, daemon: Daemon) -> None:
