@@ -248,3 +248,23 @@ def test_on_the_ground_nobody_searches_or_lands() -> None:
     tl = Operator(_settings())
     tl.hold(40.0, None, None)
     assert all(d.failsafe is FailsafeAction.NONE for d in tl.decisions)
+
+
+def test_standoff_keeps_working_with_the_yaw_on_top() -> None:
+    tl = Operator(_settings())
+    tl.take_off()
+    tl.hold(1.0, None, None)
+    tl.hold(1.0, "v_shape", 15.0, distance_m=2.0)  # far, and off to the right: forward and turn right
+    m = tl.last.motion
+    assert m is not None and m[0] == 0.0 and m[1] < 0 and m[3] > 0
+    tl.hold(1.0, "v_shape", -15.0, distance_m=0.9)  # near, off to the left: back and turn left
+    m = tl.last.motion
+    assert m is not None and m[1] > 0 and m[3] < 0
+
+
+def test_yaw_disabled_keeps_left_a_plain_translation() -> None:
+    tl = Operator(parse_settings({"control": {"yaw_enabled": False}}))
+    tl.take_off()
+    tl.hold(1.0, None, None)
+    tl.hold(1.0, "go", 25.0, distance_m=1.6)
+    assert tl.last.motion == (-0.15, 0.0, 0.0, 0.0)
