@@ -33,7 +33,7 @@ the drone is on the ground. Timers start at the first ``DroneStatus`` (the pilot
 | drone_fault        | MOTORS or SOFTWARE_FAULT bit                          | LAND (latched) | drone landed and both bits clear |
 | drone_com_lost     | COM_LOST bit                                          | HOVER    | bit clear |
 | pipeline_stall     | *air*: no fresh classifier result for ``pipeline_stall_s`` | HOVER | a fresh result arrives, or on the ground |
-| operator_search    | *air*: operator not seen for ``operator_search_s``    | SEARCH for ``min(operator_search_max_s, one turn)``, then HOVER | the operator is seen, or on the ground |
+| operator_search    | *air*: operator, seen before, not seen for ``operator_search_s`` | SEARCH for ``min(operator_search_max_s, one turn)``, then HOVER | the operator is seen, or on the ground |
 | operator_lost_land | *air*: operator not seen for ``operator_lost_land_s`` | LAND (latched) | drone landed |
 
 "Seen" is the newest classifier result that counted for a gesture (``last_operator_s``); the
@@ -339,8 +339,8 @@ class Watchdog:
     def _operator_search(
         self, inp: WatchdogInputs, was: bool
     ) -> tuple[FailsafeAction | None, dict[str, object]]:
-        if not _airborne(inp):
-            return None, {}
+        if not _airborne(inp) or inp.last_operator_s is None:
+            return None, {}  # never seen (a drone found flying): nowhere to look, it hovers and waits
         unseen = self._operator_unseen_s(inp)
         c = self.config
         if unseen < c.operator_search_s - TIME_EPS_S:

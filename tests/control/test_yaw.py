@@ -11,6 +11,7 @@ import pytest
 
 from gesture_daemon.config import Settings, parse_settings
 from gesture_daemon.control import ClassifierResult, FailsafeAction, VideoFrameSeen
+from gesture_daemon.control.events import CTRL_HOVERING
 from gesture_daemon.control.yaw import (
     YawLaw,
     YawParams,
@@ -20,7 +21,7 @@ from gesture_daemon.control.yaw import (
     search_yaw,
 )
 
-from .timeline import RATE_HZ, Timeline
+from .timeline import RATE_HZ, Timeline, ToyDrone
 
 FULL = 100.0  # deg/s at PCMD yaw 1, to read rates off the commands
 PARAMS = YawParams(
@@ -268,3 +269,14 @@ def test_yaw_disabled_keeps_left_a_plain_translation() -> None:
     tl.hold(1.0, None, None)
     tl.hold(1.0, "go", 25.0, distance_m=1.6)
     assert tl.last.motion == (-0.15, 0.0, 0.0, 0.0)
+
+
+def test_a_drone_found_flying_waits_without_searching_then_lands() -> None:
+    s = _settings(operator_search_s=3.0, operator_lost_land_s=10.0)
+    tl = Operator(s, ToyDrone(ctrl_state=CTRL_HOVERING, altitude_m=1.0))
+    tl.hold(9.5, None, None)
+    assert tl.last.phase == "flying"
+    assert all(d.failsafe is FailsafeAction.NONE and d.motion is None for d in tl.decisions[1:])
+    tl.hold(1.0, None, None)
+    assert tl.events("failsafe_triggered", rule="operator_lost_land")
+    assert not tl.last.takeoff_bit
