@@ -220,6 +220,8 @@ watchdog:
   operator_lost_s: 0.5
   # Operator not seen this long while flying: turn slowly toward where they were last seen, in s. Default: 3.0.
   operator_search_s: 3.0
+  # Search only for an operator last seen at least this far off the centre (leaving the picture), in degrees; one last seen in the middle has only dropped their hand. Default: 20.0.
+  operator_search_edge_deg: 20.0
   # The search turn lasts at most this long (and at most one turn), in seconds. Default: 15.0.
   operator_search_max_s: 15.0
   # Yaw rate of the search turn, in deg/s. Default: 30.0.

@@ -392,6 +392,15 @@ class WatchdogConfig(_Model):
         gt=0,
         description="Operator not seen this long while flying: turn slowly toward where they were last seen, in s.",
     )
+    operator_search_edge_deg: float = Field(
+        20.0,
+        ge=0,
+        le=45,
+        description=(
+            "Search only for an operator last seen at least this far off the centre (leaving the picture), "
+            "in degrees; one last seen in the middle has only dropped their hand."
+        ),
+    )
     operator_search_max_s: float = Field(
         15.0, gt=0, description="The search turn lasts at most this long (and at most one turn), in seconds."
     )

@@ -33,7 +33,7 @@ the drone is on the ground. Timers start at the first ``DroneStatus`` (the pilot
 | drone_fault        | MOTORS or SOFTWARE_FAULT bit                          | LAND (latched) | drone landed and both bits clear |
 | drone_com_lost     | COM_LOST bit                                          | HOVER    | bit clear |
 | pipeline_stall     | *air*: no fresh classifier result for ``pipeline_stall_s`` | HOVER | a fresh result arrives, or on the ground |
-| operator_search    | *air*: operator, seen before, not seen for ``operator_search_s`` | SEARCH for ``min(operator_search_max_s, one turn)``, then HOVER | the operator is seen, or on the ground |
+| operator_search    | *air*: operator last seen at least ``operator_search_edge_deg`` off the centre, not seen since for ``operator_search_s`` | SEARCH for ``min(operator_search_max_s, one turn)``, then HOVER | the operator is seen, or on the ground |
 | operator_lost_land | *air*: operator not seen for ``operator_lost_land_s`` | LAND (latched) | drone landed |
 
 "Seen" is the newest classifier result that counted for a gesture (``last_operator_s``); the
@@ -339,13 +339,15 @@ class Watchdog:
     def _operator_search(
         self, inp: WatchdogInputs, was: bool
     ) -> tuple[FailsafeAction | None, dict[str, object]]:
-        if not _airborne(inp) or inp.last_operator_s is None:
-            return None, {}  # never seen (a drone found flying): nowhere to look, it hovers and waits
-        unseen = self._operator_unseen_s(inp)
         c = self.config
+        b = inp.last_operator_bearing_deg
+        if not _airborne(inp) or inp.last_operator_s is None or b is None:
+            return None, {}  # never seen (a drone found flying): nowhere to look, it hovers and waits
+        if abs(b) < c.operator_search_edge_deg and not was:
+            return None, {}  # last seen in the middle of the picture: still there, hand down
+        unseen = self._operator_unseen_s(inp)
         if unseen < c.operator_search_s - TIME_EPS_S:
             return None, ({"unseen_s": round(unseen, 3)} if was else {})
-        b = inp.last_operator_bearing_deg
         detail: dict[str, object] = {
             "unseen_s": round(unseen, 3),
             "side": "left" if b is not None and b < 0 else "right",

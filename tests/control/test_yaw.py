@@ -200,7 +200,7 @@ def test_lost_operator_hover_search_hover_then_latched_landing() -> None:
     s = _settings(operator_search_s=3.0, operator_search_max_s=5.0, operator_lost_land_s=12.0)
     tl = Operator(s)
     tl.take_off()
-    tl.hold(1.0, "palm", -15.0)  # last seen on the left
+    tl.hold(1.0, "palm", -30.0)  # last seen leaving on the left
     lost_at = tl.now - 1 / RATE_HZ
     tl.hold(2.9, None, None)  # gone: hover (no motion), no failsafe yet
     assert tl.last.failsafe is FailsafeAction.NONE and tl.last.motion is None
@@ -234,7 +234,7 @@ def test_lost_operator_hover_search_hover_then_latched_landing() -> None:
 def test_search_finds_the_operator_and_stops_turning() -> None:
     tl = Operator(_settings())
     tl.take_off()
-    tl.hold(0.5, "palm", 10.0)
+    tl.hold(0.5, "palm", 30.0)
     tl.hold(4.0, None, None)
     assert tl.last.failsafe is FailsafeAction.SEARCH and tl.last.motion is not None
     assert tl.last.motion[3] > 0
@@ -280,3 +280,14 @@ def test_a_drone_found_flying_waits_without_searching_then_lands() -> None:
     tl.hold(1.0, None, None)
     assert tl.events("failsafe_triggered", rule="operator_lost_land")
     assert not tl.last.takeoff_bit
+
+
+def test_an_operator_last_seen_in_the_middle_is_waited_for_not_searched() -> None:
+    tl = Operator(_settings(operator_lost_land_s=10.0))
+    tl.take_off()
+    tl.hold(1.0, "palm", 8.0)  # centred enough: they dropped their hand in front of the drone
+    tl.hold(9.5, None, None)
+    assert all(d.failsafe is FailsafeAction.NONE for d in tl.decisions[-280:])
+    assert not tl.events("failsafe_triggered", rule="operator_search")
+    tl.hold(1.0, None, None)
+    assert tl.events("failsafe_triggered", rule="operator_lost_land")

@@ -40,11 +40,14 @@ async def _at_scenario_time(sim: Simulator, t_s: float) -> None:
     await sim.wait_for(lambda s: _scenario_t(s) >= t_s, 120.0)
 
 
-async def _step_aside(sim: Simulator, lateral_m: float, steps: int = 4) -> None:
-    """The operator walks ``lateral_m`` across the view in a fraction of a second."""
-    for _ in range(steps):
+async def _walk_aside(sim: Simulator, lateral_m: float, seconds: float = 0.4, steps: int = 12) -> None:
+    """The operator walks ``lateral_m`` across the view (positive = to the drone's right) in
+    ``seconds`` of scenario time: a quick side step, faster than the drone turns, so they leave the
+    picture at its edge."""
+    t0 = _scenario_t(sim.state())
+    for i in range(1, steps + 1):
+        await _at_scenario_time(sim, t0 + seconds * i / steps)
         sim.drone.model.operator_steps_aside(lateral_m / steps)
-        await asyncio.sleep(0.03)
 
 
 async def test_ten_go_holds_orbit_with_the_operator_in_view(tmp_path: Path) -> None:
@@ -92,21 +95,21 @@ async def test_search_finds_an_operator_who_stepped_out_and_lands_when_they_stay
     scenario = {
         "start_on": "connect",
         "end": 50,
-        "operator_distance_m": 1.5,
+        "operator_distance_m": 1.2,
         "steps": [*TAKEOFF, {"at": 8.0, "gesture": "palm"}, {"at": 24.0, "gesture": "none"}],
     }
     seen: dict[str, Any] = {}
 
     async def during(sim: Simulator, daemon: Daemon) -> None:
         await _at_scenario_time(sim, 11.0)
-        await _step_aside(sim, 1.8)  # about 50 deg off the axis: out of the picture
+        await _walk_aside(sim, 1.8)  # to about 56 deg off the axis: out of the picture
         seen["out"] = sim.state()
-        await _at_scenario_time(sim, 25.0)
-        await _step_aside(sim, -1.8)  # out on the other side, and no longer gesturing
+        await _at_scenario_time(sim, 21.0)
+        await _walk_aside(sim, -3.5)  # out on the other side; from 24 s no longer gesturing
 
     flight = await fly(tmp_path, scenario, settings=_settings(tmp_path), during=during, timeout_s=150.0)
     assert flight.exit_code == 0
-    assert abs(seen["out"]["operator_bearing_deg"]) > 45.0
+    assert seen["out"]["operator_bearing_deg"] > 42.0
     searches = [e for e in flight.events("failsafe_triggered") if e["rule"] == "operator_search"]
     assert len(searches) >= 2, flight.rules_triggered()
     first = searches[0]
@@ -116,7 +119,7 @@ async def test_search_finds_an_operator_who_stepped_out_and_lands_when_they_stay
     assert cleared and _t(cleared[0]) > _t(first)
     found = [e for e in flight.events("gesture_recognized") if _t(e) > _t(first)]
     assert found and found[0]["gesture"] == "palm"
-    back = [p for p in flight.samples if 20.0 <= _scenario_t(p) <= 24.0]
+    back = [p for p in flight.samples if 19.0 <= _scenario_t(p) <= 21.0]
     assert back and all(abs(p["operator_bearing_deg"]) < 20.0 for p in back), back[-1]
     # the second time nobody is found: the latched landing follows operator_lost_land_s later
     lands = [e for e in flight.events("failsafe_triggered") if e["rule"] == "operator_lost_land"]
@@ -130,18 +133,22 @@ async def test_sigterm_during_a_search_lands(tmp_path: Path) -> None:
     scenario = {
         "start_on": "connect",
         "end": 60,
-        "operator_distance_m": 1.5,
+        "operator_distance_m": 1.2,
         "steps": [*TAKEOFF, {"at": 8.0, "gesture": "palm"}],
     }
     seen: dict[str, Any] = {}
 
     async def during(sim: Simulator, daemon: Daemon) -> None:
         await _at_scenario_time(sim, 10.0)
-        await _step_aside(sim, 1.8)
-        while daemon._last_decision is None or daemon._last_decision.failsafe is not FailsafeAction.SEARCH:
-            await asyncio.sleep(0.05)
+        await _walk_aside(sim, 1.8)
+        async with asyncio.timeout(60.0):  # a failure guard only
+            while (
+                daemon._last_decision is None or daemon._last_decision.failsafe is not FailsafeAction.SEARCH
+            ):
+                await asyncio.sleep(0.05)
         seen["turning"] = sim.state()
-        await asyncio.sleep(1.0)
+        psi0 = seen["turning"]["psi_deg"]
+        await sim.wait_for(lambda st: abs((st["psi_deg"] - psi0 + 180.0) % 360.0 - 180.0) > 5.0, 20.0)
         seen["turned"] = sim.state()
         os.kill(os.getpid(), signal.SIGTERM)
 
@@ -149,7 +156,7 @@ async def test_sigterm_during_a_search_lands(tmp_path: Path) -> None:
         tmp_path, scenario, settings=_settings(tmp_path), during=during, timeout_s=120.0
     )
     assert flight.exit_code == 0
-    assert abs(seen["turned"]["psi_deg"] - seen["turning"]["psi_deg"]) > 5.0  # it was turning
+    assert seen["turned"]["phase"] in ("hovering", "flying")  # it was turning when the signal came
     requested = flight.events("shutdown_requested")
     assert requested and requested[0]["reason"] == "SIGTERM"
     after = [p["phase"] for p in flight.samples if p["unix_s"] >= _t(requested[0])]
