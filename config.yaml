@@ -169,8 +169,8 @@ control:
   yaw_smoothing_s: 0.15
   # A bearing older than this is not steered on (the yaw stops), in s. Default: 0.3.
   yaw_bearing_max_age_s: 0.3
-  # Left/right orbit: pitch per metre of distance error from the distance at the start, per m. Default: 0.5.
-  orbit_gain_per_m: 0.5
+  # Left/right orbit: pitch per metre of distance error from the distance at the start, per m. Default: 1.0.
+  orbit_gain_per_m: 1.0
   # Gesture meanings per flight phase (`landed`, `flying`); longer holds override shorter. Default: see below.
   mapping:
     flying:

@@ -317,7 +317,7 @@ class ControlConfig(_Model):
         0.3, gt=0, le=2, description="A bearing older than this is not steered on (the yaw stops), in s."
     )
     orbit_gain_per_m: float = Field(
-        0.5,
+        1.0,
         ge=0,
         le=5,
         description="Left/right orbit: pitch per metre of distance error from the distance at the start, per m.",
