@@ -9,6 +9,11 @@ the failsafes. Must not: run the daemon itself (it is a long flight; run it by h
     gesture-daemon run --simulate --scenario scenarios/random_flight.yaml \\
         --log-file /tmp/rf.jsonl --summary-json /tmp/rf.json
     python benchmarks/random_flight.py report --summary /tmp/rf.json --log /tmp/rf.jsonl
+    python benchmarks/random_flight.py virtual scenarios/random_flight.yaml
+
+``virtual`` flies the scenario's gesture steps in virtual time: the real ``Pilot`` on the
+simulator's ``FlightModel`` with an ideal recognizer (the gesture while the operator is inside the
+picture, 0.1 s late; no video, no faults), for the control loop's own figures in seconds.
 """
 
 from __future__ import annotations
@@ -16,6 +21,7 @@ from __future__ import annotations
 import argparse
 import itertools
 import json
+import math
 import random
 import sys
 from collections import Counter
@@ -135,6 +141,108 @@ def report(summary: dict[str, Any], logs: list[dict[str, Any]]) -> dict[str, Any
     }
 
 
+def virtual(scenario_path: Path, yaw: bool = True) -> dict[str, Any]:
+    """Fly the scenario's steps in virtual time (see the module docstring); the figures."""
+    from gesture_daemon.config import parse_settings
+    from gesture_daemon.control import ClassifierResult, DroneStatus, Pilot, VideoFrameSeen
+    from gesture_daemon.control.events import (
+        CTRL_FLYING,
+        CTRL_HOVERING,
+        CTRL_LANDED,
+        CTRL_TRANS_LANDING,
+        CTRL_TRANS_TAKEOFF,
+    )
+    from gesture_daemon.sim.flight_model import FlightInputs, FlightModel, Pcmd, Phase
+    from gesture_daemon.sim.scenario import ScenarioClock, load_scenario
+
+    ctrl = {
+        Phase.LANDED: CTRL_LANDED,
+        Phase.TAKEOFF: CTRL_TRANS_TAKEOFF,
+        Phase.HOVERING: CTRL_HOVERING,
+        Phase.FLYING: CTRL_FLYING,
+        Phase.LANDING: CTRL_TRANS_LANDING,
+    }
+    scenario = load_scenario(scenario_path)
+    clock = ScenarioClock(scenario)
+    pilot = Pilot(parse_settings({"control": {"yaw_enabled": yaw}}))
+    model = FlightModel(start_distance_m=scenario.operator_distance_m, battery_pct=scenario.battery_pct)
+    hz, every, late = 200, 7, 3
+    pcmd, takeoff, frame = Pcmd(), False, 0
+    seen: list[tuple[float, float]] = []
+    accepted: list[float] = []
+    rules: Counter[str] = Counter()
+    commands: Counter[str] = Counter()
+    out_runs: list[float] = []
+    out_since: float | None = None
+    bearings: list[float] = []
+    for i in range(round(scenario.end_s * hz)):
+        t = i / hz
+        scene, _, _ = clock.advance(t)
+        if scene.operator_distance_m is not None:
+            model.move_operator(scene.operator_distance_m)
+        model.step(1.0 / hz, FlightInputs(takeoff=takeoff, pcmd=pcmd))
+        if i % every:
+            continue
+        st = model.state
+        pilot.feed(DroneStatus(st.airborne, ctrl.get(st.phase), st.battery_pct, st.z_m), t)
+        b = math.degrees(model.operator_bearing_rad())
+        seen.append((b, model.operator_distance_m()))
+        if len(seen) > late:
+            sb, sd = seen.pop(0)
+            frame += 1
+            visible = scene.gesture in GESTURE_WEIGHTS and scene.gesture not in ("none", "other")
+            visible = visible and abs(sb) < HALF_FOV_DEG
+            pilot.feed(VideoFrameSeen(frame), t)
+            pilot.feed(
+                ClassifierResult(
+                    frame,
+                    scene.gesture if visible else None,
+                    1.0,
+                    sd * math.cos(math.radians(sb)) if visible else None,
+                    0.1,
+                    bearing_deg=sb if visible else None,
+                ),
+                t,
+            )
+        d = pilot.poll(t)
+        for e in d.log:
+            if e.event == "command_accepted":
+                accepted.append(t)
+                commands[str(e.fields["command"])] += 1
+            elif e.event == "failsafe_triggered":
+                rules[str(e.fields["rule"])] += 1
+        takeoff = d.takeoff_bit
+        m = d.motion
+        pcmd = Pcmd() if m is None else Pcmd(True, m[0], m[1], m[2], m[3])
+        flying = st.phase in (Phase.HOVERING, Phase.FLYING)
+        if flying:
+            bearings.append(abs(b))
+        outside = flying and abs(b) > HALF_FOV_DEG
+        if outside and out_since is None:
+            out_since = t
+        elif not outside and out_since is not None:
+            out_runs.append(t - out_since)
+            out_since = None
+    if out_since is not None:
+        out_runs.append(scenario.end_s - out_since)
+    bearings.sort()
+    gaps = [b - a for a, b in itertools.pairwise(accepted)]
+    return {
+        "yaw_law": yaw,
+        "commands_accepted": len(accepted),
+        "commands": dict(commands),
+        "last_command_s": round(accepted[-1], 1) if accepted else None,
+        "longest_gap_between_commands_s": round(max(gaps), 1) if gaps else None,
+        "bearing_abs_p50_deg": round(bearings[len(bearings) // 2], 1) if bearings else None,
+        "bearing_abs_p95_deg": round(bearings[int(0.95 * (len(bearings) - 1))], 1) if bearings else None,
+        "bearing_abs_max_deg": round(bearings[-1], 1) if bearings else None,
+        "out_of_picture_runs": len(out_runs),
+        "longest_out_of_picture_s": round(max(out_runs), 2) if out_runs else 0.0,
+        "failsafes": dict(rules),
+        "final_battery_pct": round(model.state.battery_pct, 1),
+    }
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="what", required=True)
@@ -144,7 +252,14 @@ def main(argv: list[str] | None = None) -> int:
     rp = sub.add_parser("report", help="figures from a run's summary JSON and JSON log")
     rp.add_argument("--summary", type=Path, required=True)
     rp.add_argument("--log", type=Path, required=True)
+    vt = sub.add_parser("virtual", help="fly the steps in virtual time (pilot + flight model)")
+    vt.add_argument("scenario", type=Path)
+    vt.add_argument("--no-yaw", action="store_true", help="with the yaw law off, for comparison")
     args = ap.parse_args(argv)
+    if args.what == "virtual":
+        json.dump(virtual(args.scenario, yaw=not args.no_yaw), sys.stdout, indent=2)
+        sys.stdout.write("\n")
+        return 0
     if args.what == "make":
         data = make_scenario(args.seed)
         head = (
