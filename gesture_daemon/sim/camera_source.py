@@ -22,6 +22,7 @@ blocks the event loop.
 
 from __future__ import annotations
 
+import abc
 import contextlib
 import math
 import re
@@ -62,7 +63,7 @@ def fit_frame(image: Image, width: int, height: int) -> Image:
     return out
 
 
-class CameraSource:
+class CameraSource(abc.ABC):
     """Base: the clock, the size, the last picture. Subclasses say what the picture is at ``elapsed_s``."""
 
     kind = "source"
@@ -77,19 +78,28 @@ class CameraSource:
         self._lock = threading.Lock()
         self._black: Image = np.zeros((height, width, 3), dtype=np.uint8)
 
-    def frame(self, gesture: str, lighting: str, background: str, distance_m: float, t_s: float) -> Image:
+    def frame(
+        self,
+        gesture: str,
+        lighting: str,
+        background: str,
+        distance_m: float,
+        t_s: float,
+        bearing_deg: float = 0.0,
+    ) -> Image:
         """The source's picture at simulator time ``t_s`` (the scene arguments are ignored)."""
-        del gesture, lighting, background, distance_m
+        del gesture, lighting, background, distance_m, bearing_deg
         with self._lock:
             if self._t0 is None or not math.isfinite(t_s):
                 self._t0 = t_s if math.isfinite(t_s) else 0.0
             picture = self._at(max(0.0, t_s - self._t0))
         return self._black if picture is None else picture
 
+    @abc.abstractmethod
     def _at(self, elapsed_s: float) -> Image | None:
-        raise NotImplementedError
+        """The picture ``elapsed_s`` after the source started (``None``: nothing yet)."""
 
-    def close(self) -> None:
+    def close(self) -> None:  # noqa: B027 - a source with nothing to release keeps this
         """Release the file or device (idempotent)."""
 
 
