@@ -17,7 +17,8 @@ Theory of operation
   ``thumb_reach + 0.2`` or more, not at all at ``thumb_reach - 0.2`` or less (a thumb folded across
   the palm, as in four fingers, lies near that base; its bend does not tell, measured on hands-real).
 - Each gesture is a pattern of up (1) and down (0) for thumb, index, middle, ring and pinky, with
-  "either" for the thumb where people differ. The gesture's score is the weakest finger's agreement
+  "either" for the thumb where people differ (fist, little finger, go); V wants the thumb folded
+  (thumb, index and middle up is three fingers). The gesture's score is the weakest finger's agreement
   with its pattern (``e`` for up, ``1 - e`` for down), so 0.5 means one finger is undecided. The best
   pattern wins when its score reaches ``min_gesture_score``; otherwise ``none``.
 - ``go`` is the one-finger pattern with the index pointing sideways (within ``go_max_tilt_deg`` of
@@ -57,7 +58,7 @@ WORLD_HAND_HEIGHT_M = 0.19
 PATTERNS: Mapping[str, tuple[int | None, int, int, int, int]] = {
     "fist": (None, 0, 0, 0, 0),
     "palm": (1, 1, 1, 1, 1),
-    "v_shape": (None, 1, 1, 0, 0),
+    "v_shape": (0, 1, 1, 0, 0),  # thumb folded: never out in hands-real's V, out in a third of its three fingers
     "little_finger": (None, 0, 0, 0, 1),
     "go": (None, 1, 0, 0, 0),
 }
