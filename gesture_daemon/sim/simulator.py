@@ -93,9 +93,16 @@ class SimPorts:
         return cls(*nums)
 
 
-def _default_camera_factory(seed: int) -> Callable[[int, int], FrameSource]:
+def operator_style(settings: Settings) -> str:
+    """The operator's hand style (``synth.hand.STYLES``): the look the configured backend was built
+    for. The shipped cascades were trained on the stylized renders and do not see the realistic
+    little finger; the landmark backend reads the realistic hands."""
+    return "stylized" if settings.vision.backend == "cascades" else "realistic"
+
+
+def _default_camera_factory(seed: int, style: str = "realistic") -> Callable[[int, int], FrameSource]:
     def make(width: int, height: int) -> FrameSource:
-        return OperatorCamera(width, height, seed)
+        return OperatorCamera(width, height, seed, style=style)
 
     return make
 
@@ -124,7 +131,9 @@ class Simulator:
         self.scenario = scenario
         self._requested_ports = ports if ports is not None else SimPorts.from_settings(settings)
         self._ports: SimPorts | None = None
-        self._camera_factory = camera_factory or _default_camera_factory(settings.simulator.seed)
+        self._camera_factory = camera_factory or _default_camera_factory(
+            settings.simulator.seed, operator_style(settings)
+        )
         self._com_watchdog_bit_s = com_watchdog_bit_s
         self._events = SimEvents()
         self._faults = ActiveFaults(seed=settings.simulator.seed)

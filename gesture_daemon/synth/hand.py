@@ -22,6 +22,11 @@ import numpy as np
 
 Handedness = Literal["right", "left"]
 View = Literal["palm", "back"]
+Style = Literal["realistic", "stylized"]
+STYLES: tuple[str, ...] = ("realistic", "stylized")
+"""Pose styles: ``realistic`` (the default: poses as people hold them, which MediaPipe's landmark
+model reads) and ``stylized`` (the poses the shipped cascades were trained on: the thumb laid
+across the curled fingers in fist and little finger, go seen edge-on, relaxed from open to closed)."""
 
 FINGERS: tuple[str, ...] = ("index", "middle", "ring", "little")
 
@@ -458,15 +463,20 @@ _THUMB_UP = ((0.70, 0.50, 0.50), (0.95, 0.30, 0.10), (1.0, 0.12, -0.02))
 _THUMB_UP_DORSAL = (0.0, 0.3, -1.0)
 
 
-def base_pose(name: str) -> HandPose:
+def base_pose(name: str, style: str = "realistic") -> HandPose:
     """The noiseless pose called ``name`` (a gesture of ``config.GESTURES`` or an ``OTHER_HAND_POSES``)."""
+    if style not in STYLES:
+        raise ValueError(f"unknown hand style {style!r}; expected one of {', '.join(STYLES)}")
+    stylized = style == "stylized"
     if name == "fist":
         return HandPose(
             "fist",
             "right",
             "palm",
             (_curl(3), _curl(0), _curl(-3), _curl(-6)),
-            _THUMB_ACROSS,
+            # the thumb along the curled index (the fist people show a camera); laid across the
+            # fingers it hides them, and the landmark model loses the hand
+            _THUMB_ACROSS if stylized else _THUMB_RESTING,
             _THUMB_ACROSS_DORSAL,
         )
     if name == "palm":
@@ -488,6 +498,9 @@ def base_pose(name: str) -> HandPose:
             _THUMB_RESTING,
             _THUMB_ACROSS_DORSAL,
             roll_deg=90.0,
+            # turned about the index so the curled fingers' backs face the camera a little, as a
+            # pointing hand is held; seen exactly edge-on the landmark model does not find it
+            yaw_deg=0.0 if stylized else -25.0,
         )
     if name == "v_shape":
         return HandPose(
@@ -504,7 +517,9 @@ def base_pose(name: str) -> HandPose:
             "left",
             "palm",
             (_curl(3), _curl(0), _curl(-3), _ext(-10, 5)),
-            _THUMB_ACROSS,
+            # the thumb rests along the curled index, as people hold it: a thumb laid across the
+            # curled fingers hides them and the hand reads as a raised index seen from the back
+            _THUMB_ACROSS if stylized else _THUMB_RESTING,
             _THUMB_ACROSS_DORSAL,
         )
     if name == "thumbs_up":
@@ -571,9 +586,11 @@ def base_pose(name: str) -> HandPose:
     raise ValueError(f"unknown hand pose {name!r}")
 
 
-def jittered_pose(name: str, rng: np.random.Generator, spread: float = 1.0) -> HandPose:
-    """``base_pose(name)`` with per-image jitter of splay, curl, thumb, yaw, tilt and wrist bend."""
-    p = base_pose(name)
+def jittered_pose(
+    name: str, rng: np.random.Generator, spread: float = 1.0, style: str = "realistic"
+) -> HandPose:
+    """``base_pose(name, style)`` with per-image jitter of splay, curl, thumb, yaw, tilt and wrist bend."""
+    p = base_pose(name, style)
     fingers = []
     for f in p.fingers:
         curled = f.mcp_deg > 45
@@ -598,8 +615,8 @@ def jittered_pose(name: str, rng: np.random.Generator, spread: float = 1.0) -> H
         )
         for d in p.thumb
     )
-    if name == "relaxed":  # a relaxed hand is anything from nearly open to nearly closed
-        k = float(rng.uniform(0.4, 1.6))
+    if name == "relaxed":  # a relaxed hand: fingers half curled, neither open nor a fist
+        k = float(rng.uniform(0.4, 1.6)) if style == "stylized" else float(rng.uniform(0.75, 1.3))
         fingers = [FingerPose(f.splay_deg, f.mcp_deg * k, f.pip_deg * k, f.dip_deg * k) for f in fingers]
     return HandPose(
         name=p.name,

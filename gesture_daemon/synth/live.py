@@ -82,6 +82,7 @@ class OperatorCamera:
         anchor: tuple[float, float] = (0.5, 0.45),
         max_sprites: int = 64,
         body: bool = True,
+        style: str = "realistic",
     ) -> None:
         if width % 2 or height % 2 or width < 32 or height < 32:
             raise SceneSpecError(f"camera size must be even and at least 32x32, got {width}x{height}")
@@ -91,6 +92,7 @@ class OperatorCamera:
         self.anchor = anchor
         self.max_sprites = max(1, max_sprites)
         self.body = body
+        self.style = style  # synth.hand.STYLES
         self._backdrops: dict[tuple[str, str], _Backdrop] = {}
         self._sprites: OrderedDict[tuple[str, str, str, int], _Sprite | None] = OrderedDict()
 
@@ -154,6 +156,7 @@ class OperatorCamera:
                 degrade=False,
                 anchor=self.anchor,
                 body=self.body,
+                style=self.style,
             )
             sprite = self._make_sprite(spec)
         self._sprites[key] = sprite

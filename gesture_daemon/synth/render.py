@@ -32,6 +32,7 @@ from gesture_daemon.errors import UserInputError
 from gesture_daemon.synth import camera
 from gesture_daemon.synth.hand import (
     OTHER_HAND_POSES,
+    STYLES,
     Capsule,
     HandGeometry,
     Slab,
@@ -94,6 +95,8 @@ class SceneSpec:
     """Centre of the subject's box as fractions of the frame (x, y); None = drawn from the seed."""
     body: bool | None = None
     """Draw the operator's head, torso and upper arm behind a hand (None = drawn: 70% of images)."""
+    style: str = "realistic"
+    """Hand pose style (``synth.hand.STYLES``): ``realistic`` or ``stylized`` (the cascades' training look)."""
 
     def validate(self) -> None:
         """Raise :class:`SceneSpecError` naming the first bad field."""
@@ -120,6 +123,8 @@ class SceneSpec:
             raise SceneSpecError(f"distance must be within 0.1..20 m, got {self.distance_m}")
         if self.seed < 0:
             raise SceneSpecError(f"seed must not be negative, got {self.seed}")
+        if self.style not in STYLES:
+            raise SceneSpecError(f"unknown style {self.style!r}; expected one of {', '.join(STYLES)}")
         if self.anchor is not None and not all(0.0 <= v <= 1.0 for v in self.anchor):
             raise SceneSpecError(f"anchor must be fractions of the frame in 0..1, got {self.anchor}")
 
@@ -691,7 +696,7 @@ def _hand_subject(
     scale: float,
 ) -> tuple[_Subject, float]:
     w, h = spec.size
-    pose = jittered_pose(pose_name, rng)
+    pose = jittered_pose(pose_name, rng, style=spec.style)
     shape = random_shape(rng)
     drawn_body = bool(rng.uniform() < 0.7)
     with_body = drawn_body if spec.body is None else spec.body
