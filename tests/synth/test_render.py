@@ -281,3 +281,18 @@ def test_any_valid_spec_renders_a_consistent_scene(
         )
     else:
         assert scene.box is None
+
+
+def test_styles_differ_only_where_the_cascades_look_was_kept() -> None:
+    def img(gesture: str, style: str) -> np.ndarray:
+        spec = SceneSpec(
+            gesture, "well_lit", "clear", 0.6, seed=21, size=(320, 180), degrade=False, style=style
+        )
+        return render_scene(spec).image
+
+    # palm is the same in both looks; fist and little finger hold the thumb differently
+    assert _digest(img("palm", "realistic")) == _digest(img("palm", "stylized"))
+    assert _digest(img("fist", "realistic")) != _digest(img("fist", "stylized"))
+    assert _digest(img("little_finger", "realistic")) != _digest(img("little_finger", "stylized"))
+    with pytest.raises(SceneSpecError, match="style"):
+        render_scene(SceneSpec("palm", style="cartoon"))
