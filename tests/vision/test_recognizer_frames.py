@@ -29,7 +29,8 @@ def _recognizer() -> Recognizer:
 def _scene(
     gesture: str, seed: int, distance_m: float = 0.6, lighting: str = "well_lit", background: str = "clear"
 ):  # type: ignore[no-untyped-def]
-    return render_scene(SceneSpec(gesture, lighting, background, distance_m, seed=seed))
+    # the stylized look: the hands the shipped cascades were trained on
+    return render_scene(SceneSpec(gesture, lighting, background, distance_m, seed=seed, style="stylized"))
 
 
 def test_easy_near_frames_are_recognized() -> None:
