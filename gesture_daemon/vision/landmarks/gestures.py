@@ -58,7 +58,13 @@ WORLD_HAND_HEIGHT_M = 0.19
 PATTERNS: Mapping[str, tuple[int | None, int, int, int, int]] = {
     "fist": (None, 0, 0, 0, 0),
     "palm": (1, 1, 1, 1, 1),
-    "v_shape": (0, 1, 1, 0, 0),  # thumb folded: never out in hands-real's V, out in a third of its three fingers
+    "v_shape": (
+        0,
+        1,
+        1,
+        0,
+        0,
+    ),  # thumb folded: never out in hands-real's V, out in a third of its three fingers
     "little_finger": (None, 0, 0, 0, 1),
     "go": (None, 1, 0, 0, 0),
 }
