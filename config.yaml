@@ -61,8 +61,8 @@ video:
 
 # The recognizer.
 vision:
-  # Recognizer backend: `landmarks` (MediaPipe hand models on LiteRT) or `cascades` (the paper's). Default: cascades.
-  backend: cascades
+  # Recognizer backend: `landmarks` (MediaPipe hand models on LiteRT) or `cascades` (the paper's). Default: landmarks.
+  backend: landmarks
   # Folder holding the cascade XML files. Default: cascades.
   cascades_dir: cascades
   # Cascade file per gesture, relative to `cascades_dir`. Default: see below.

@@ -240,7 +240,7 @@ class VisionConfig(_Model):
     """The five-gesture recognizer."""
 
     backend: Literal["landmarks", "cascades"] = Field(
-        "cascades",
+        "landmarks",
         description="Recognizer backend: `landmarks` (MediaPipe hand models on LiteRT) or `cascades` (the paper's).",
     )
     cascades_dir: Path = Field(Path("cascades"), description="Folder holding the cascade XML files.")

@@ -32,7 +32,7 @@ def test_detect_missing_cascades_exit_2(tmp_path: Path, capsys: pytest.CaptureFi
     img = tmp_path / "a.png"
     cv2.imwrite(str(img), np.zeros((20, 20, 3), np.uint8))
     cfg = tmp_path / "c.yaml"
-    cfg.write_text(f"vision:\n  cascades_dir: {tmp_path / 'empty'}\n")
+    cfg.write_text(f"vision:\n  backend: cascades\n  cascades_dir: {tmp_path / 'empty'}\n")
     assert main(["detect", "--config", str(cfg), str(img)]) == 2
     assert "cascade for fist not found" in capsys.readouterr().err
 

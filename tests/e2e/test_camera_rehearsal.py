@@ -91,7 +91,7 @@ def _build_video(path: Path, segments: list[tuple[list[Path] | None, float]]) ->
     return n / FPS
 
 
-@pytest.mark.parametrize("backend", ["cascades"])
+@pytest.mark.parametrize("backend", ["landmarks"])
 async def test_real_palm_then_fist_photographs_take_off_and_land(tmp_path: Path, backend: str) -> None:
     assert HANDS.is_dir(), f"the real-hands data set is expected at {HANDS}"
     video = tmp_path / "rehearsal.mp4"

@@ -1,4 +1,4 @@
-"""`make run`'s flight, end to end: the CLI, the simulator, the real recognizer, the shipped cascades.
+"""`make run`'s flight, end to end: the CLI, the simulator, the real recognizer, with each backend.
 
 Runs exactly what `make run` runs (with pictures and logs sent to a temporary folder) and checks the
 flight in the simulator's own track: take off, left, right, forward, back, hover, picture, a navdata
@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -23,8 +24,12 @@ def _segment(track: list[dict[str, Any]], t0: float, t1: float) -> list[dict[str
     return [p for p in track if t0 <= p["clock_s"] <= t1]
 
 
-def test_make_run_demo_flight(tmp_path: Path) -> None:
+@pytest.mark.parametrize("backend", ["landmarks", "cascades"])
+def test_make_run_demo_flight(tmp_path: Path, backend: str) -> None:
+    """The default backend (landmarks) flies ``make run``'s flight; so does the paper's (cascades)."""
     config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    assert config["vision"]["backend"] == "landmarks"  # the shipped default
+    config["vision"]["backend"] = backend
     config["pictures"]["dir"] = str(tmp_path / "pictures")
     config["vision"]["cascades_dir"] = str(ROOT / "cascades")
     cfg = tmp_path / "config.yaml"

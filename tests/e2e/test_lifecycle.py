@@ -87,8 +87,23 @@ def test_a_missing_cascade_is_a_start_up_error(tmp_path: Path) -> None:
     from gesture_daemon.cli import main
 
     cfg = tmp_path / "config.yaml"
-    cfg.write_text(yaml.safe_dump({"vision": {"cascades_dir": str(tmp_path / "nowhere")}}))
+    cfg.write_text(
+        yaml.safe_dump({"vision": {"backend": "cascades", "cascades_dir": str(tmp_path / "nowhere")}})
+    )
     assert main(["run", "--simulate", "--config", str(cfg), "--log-file", str(tmp_path / "log")]) == 2
+
+
+def test_missing_hand_models_are_a_start_up_error(tmp_path: Path, capsys: Any) -> None:
+    from gesture_daemon.cli import main
+
+    cfg = tmp_path / "config.yaml"
+    cfg.write_text(
+        yaml.safe_dump(
+            {"vision": {"backend": "landmarks", "landmarks": {"models_dir": str(tmp_path / "none")}}}
+        )
+    )
+    assert main(["run", "--simulate", "--config", str(cfg), "--log-file", str(tmp_path / "log")]) == 2
+    assert "fetch-models" in capsys.readouterr().err
 
 
 def test_run_refuses_a_broken_config(tmp_path: Path, capsys: Any) -> None:

@@ -23,7 +23,7 @@ from gesture_daemon.sim.camera_source import SharedCamera
 from gesture_daemon.vision.backends import make_recognizer
 from tests.e2e.harness import ROOT, fly, settings_for
 
-VISION = {"min_size_px": 56}
+VISION = {"backend": "cascades", "min_size_px": 56}
 """The operator stands 1 m away (hand boxes of 70-85 px), so the search starts at 56 px: the smallest
 scales, most of a sweep's cost, are skipped and a loaded machine's classifiers keep up. Record and
 replay use the same settings (the replay takes them from ``flight.json``)."""
