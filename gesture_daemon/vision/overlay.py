@@ -23,7 +23,7 @@ BONES: tuple[tuple[int, int], ...] = (
 )  # fmt: skip
 """MediaPipe's hand skeleton: the thumb, each finger, and the palm's outline."""
 
-GREEN = (0, 220, 0)
+GREEN = (0, 255, 0)
 RED = (0, 0, 255)
 WHITE = (255, 255, 255)
 

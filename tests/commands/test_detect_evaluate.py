@@ -110,16 +110,17 @@ def test_detect_prints_and_draws(tmp_path: Path, capsys: pytest.CaptureFixture[s
     a, b = tmp_path / "palm.png", tmp_path / "empty.png"
     cv2.imwrite(str(a), palm.image)
     cv2.imwrite(str(b), empty.image)
-    assert main(["detect", str(a), str(b)]) == 0
+    assert main(["detect", "--backend", "cascades", str(a), str(b)]) == 0
     lines = capsys.readouterr().out.strip().splitlines()
     assert len(lines) == 2
     assert lines[0].startswith(f"{a}: palm box=") and "distance=" in lines[0] and "score=" in lines[0]
     assert lines[1] == f"{b}: none"
     draw = tmp_path / "drawn"
-    assert main(["detect", "--json", "--draw", str(draw), str(a), str(b)]) == 0
+    assert main(["detect", "--backend", "cascades", "--json", "--draw", str(draw), str(a), str(b)]) == 0
     recs = [json.loads(line) for line in capsys.readouterr().out.strip().splitlines()]
     assert recs[0]["gesture"] == "palm" and len(recs[0]["box"]) == 4 and recs[0]["distance_m"] > 0
     assert recs[1] == {"image": str(b), "gesture": None}
+    assert recs[0]["backend"] == "cascades" and recs[0]["landmarks"] is None
     drawn = cv2.imread(str(draw / "palm.png"))
     assert drawn is not None and drawn.shape == palm.image.shape
     assert not np.array_equal(drawn, palm.image)  # the box was drawn
