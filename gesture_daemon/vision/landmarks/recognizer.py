@@ -15,6 +15,9 @@ Theory of operation
   landmark model on the best ``max_hands`` palms (regions from ``region_from_palm``), then once more
   on the region from those landmarks (the refinement MediaPipe's graph gets from the next frame).
   A hand counts when its presence reaches ``presence``.
+- Re-acquiring: an operator drops the hand between gestures and raises it where it was, so for
+  ``REACQUIRE_FRAMES`` search steps after a hand is lost every other step looks at a square view
+  around the lost hand's region instead of the next view of the schedule.
 - ``recognize_full`` (still images): no memory; the levels of the search coarse to fine, stopping at
   the first level that yields a hand.
 - The answer: among the frame's hands, the best gesture score that is one of the five (and allowed
@@ -42,6 +45,12 @@ from gesture_daemon.vision.landmarks.search import SearchCursor, schedule, searc
 
 MIN_REGION_PX = 12.0
 """A region smaller than this is not a hand worth the landmark model."""
+
+REACQUIRE_FRAMES = 45
+"""After a hand is lost, this many search steps look again where it was, every other step."""
+
+REACQUIRE_SCALE = 2.0
+"""The re-acquire view is this many times the lost hand's region, square (at least a 0.4 tile)."""
 
 
 def models_folder(config: VisionConfig, base_dir: Path | None = None) -> Path:
@@ -84,6 +93,8 @@ class LandmarkRecognizer:
         self.hands = LandmarkModel(TfliteModel(hand_file, lm.threads))
         self.rules = rule_config(config)
         self._tracked: Region | None = None
+        self._lost: Region | None = None
+        self._lost_steps = 0
         self._schedule: list[View] = []
         self._levels: list[list[View]] = []
         self._size: tuple[int, int] = (0, 0)
@@ -96,8 +107,9 @@ class LandmarkRecognizer:
         return self._tracked is not None
 
     def reset(self) -> None:
-        """Forget the tracked hand."""
+        """Forget the tracked hand (and where it was)."""
         self._tracked = None
+        self._lost = None
 
     # ------------------------------------------------------------------------ frames
 
@@ -110,7 +122,7 @@ class LandmarkRecognizer:
             lm = self.config.landmarks
             self._levels = search_levels(w, h, lm.search_tiles, lm.tile_overlap)
             self._schedule = schedule(self._levels)
-            self._tracked = None
+            self._tracked = self._lost = None
         return cv2.cvtColor(frame, cv2.COLOR_BGR2RGB)
 
     def _hands_from_palms(self, rgb: np.ndarray, palms: list[Palm]) -> list[HandLandmarks]:
@@ -139,18 +151,27 @@ class LandmarkRecognizer:
             if hand.presence >= self.config.landmarks.track_presence:
                 hands = [hand]
             else:
+                self._lost, self._lost_steps = self._tracked, 0
                 self._tracked = None
         if not hands:
-            view = self._schedule[SearchCursor.next_index() % len(self._schedule)]
+            view = self._next_view(frame.shape[1], frame.shape[0])
             self.last_view = view
             hands = self._search(rgb, [view])
         self.last_hands = hands
         detection, chosen = self._decide(hands, frame.shape[1], frame.shape[0])
         if chosen is not None:
-            self._tracked = region_from_landmarks(chosen.points)
+            self._tracked, self._lost = region_from_landmarks(chosen.points), None
         elif hands:
-            self._tracked = region_from_landmarks(hands[0].points)
+            self._tracked, self._lost = region_from_landmarks(hands[0].points), None
         return detection
+
+    def _next_view(self, width: int, height: int) -> View:
+        """The re-acquire view every other step shortly after a loss, else the schedule's next."""
+        if self._lost is not None and self._lost_steps < REACQUIRE_FRAMES:
+            self._lost_steps += 1
+            if self._lost_steps % 2 == 1:
+                return reacquire_view(self._lost, width, height, self.config.landmarks.search_tiles)
+        return self._schedule[SearchCursor.next_index() % len(self._schedule)]
 
     def recognize_full(self, frame: np.ndarray) -> Detection | None:
         """A still image: every level of the search until one finds a hand; no tracking."""
@@ -209,6 +230,17 @@ class LandmarkRecognizer:
             presence=round(hand.presence, 4),
             backend="landmarks",
         )
+
+
+def reacquire_view(lost: Region, width: int, height: int, tiles: list[float]) -> View:
+    """A square view centred on a lost hand's region, ``REACQUIRE_SCALE`` times its size but at least
+    the finest search tile, inside the frame."""
+    finest = min(tiles) if tiles else 0.4
+    side = round(max(lost.size * REACQUIRE_SCALE, finest * height))
+    side = max(16, min(side, width, height))
+    x = round(min(max(lost.cx - side / 2, 0), width - side))
+    y = round(min(max(lost.cy - side / 2, 0), height - side))
+    return (x, y, side, side)
 
 
 def _distinct(hands: list[HandLandmarks]) -> list[HandLandmarks]:

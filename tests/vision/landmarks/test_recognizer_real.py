@@ -120,6 +120,25 @@ def test_a_lost_hand_is_searched_for_again() -> None:
     calls = rec.palms.calls
     assert rec.recognize(empty) is None
     assert not rec.tracking and rec.palms.calls == calls + 1  # lost: the same frame starts the search
+    # and looks first where the hand was, then every other step, at a view around the lost region
+    lost_view = rec.last_view
+    assert lost_view is not None
+    x, _y, side, _ = lost_view
+    assert x <= 320 <= x + side and side <= 360  # the hand was in the middle of the frame
+    rec.recognize(empty)
+    assert rec.last_view != lost_view  # the schedule's turn
+    rec.recognize(empty)
+    assert rec.last_view == lost_view
+
+
+def test_reacquire_view_is_square_inside_the_frame_and_around_the_region() -> None:
+    from gesture_daemon.vision.landmarks.recognizer import reacquire_view
+    from gesture_daemon.vision.landmarks.region import Region
+
+    x, y, w, h = reacquire_view(Region(630.0, 10.0, 50.0), 640, 360, [0.6, 0.4])
+    assert w == h == 144 and x + w == 640 and y == 0  # at least the finest tile, pushed inside
+    x, y, w, h = reacquire_view(Region(320.0, 180.0, 100.0), 640, 360, [0.6, 0.4])
+    assert (w, h) == (200, 200) and (x + w / 2, y + h / 2) == (320, 180)
 
 
 def test_720p_frames_are_taken_as_they_are() -> None:
