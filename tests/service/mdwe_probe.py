@@ -5,7 +5,7 @@ systemd 252 implements ``MemoryDenyWriteExecute=yes`` as a seccomp filter return
 SHM_EXEC. Without systemd as PID 1 we cannot ``systemd-run -p MemoryDenyWriteExecute=yes``, so this
 script installs the same rules itself (a classic BPF program loaded with prctl through ctypes), proves
 they bite, then imports and exercises numpy, OpenCV (cascade detection, JPEG), PyAV (libx264 encode and
-H.264 decode), pydantic, asyncio and aiohttp (the console's server). It prints one ``ok <step>`` line per step and ``ALL OK`` at the end.
+H.264 decode), pydantic, asyncio, aiohttp (the console's server) and LiteRT (the landmark backend). It prints one ``ok <step>`` line per step and ``ALL OK`` at the end.
 Run by ``test_memory_deny_write_execute.py`` in a subprocess (the filter cannot be removed once loaded).
 """
 
@@ -190,6 +190,19 @@ def exercise_stack() -> None:
 
     assert asyncio.run(console_http()) == jpeg.tobytes()
     print("ok aiohttp", flush=True)
+
+    # the landmark backend: LiteRT with XNNPACK running both hand models on a frame
+    from gesture_daemon.config import VisionConfig
+    from gesture_daemon.vision.landmarks.recognizer import LandmarkRecognizer
+
+    rec = LandmarkRecognizer(VisionConfig(backend="landmarks"))
+    rec.recognize_full(np.full((360, 640, 3), 128, np.uint8))
+    rgb = np.zeros((360, 640, 3), np.uint8)
+    from gesture_daemon.vision.landmarks.region import Region
+
+    hand = rec.hands.run(rgb, Region(320.0, 180.0, 200.0))
+    assert rec.palms.calls >= 1 and 0.0 <= hand.presence <= 1.0
+    print("ok litert", flush=True)
 
 
 if __name__ == "__main__":

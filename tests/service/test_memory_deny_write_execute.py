@@ -34,6 +34,7 @@ def test_native_stack_runs_with_no_writable_executable_memory() -> None:
         "h264_decode",
         "asyncio",
         "aiohttp",
+        "litert",
     ]
     assert lines[-1] == "ALL OK"
 
