@@ -150,6 +150,14 @@ class CameraConfig(_Model):
         return (diag / 2.0) / math.tan(math.radians(self.diagonal_fov_deg) / 2.0)
 
 
+def _gesture_keys(value: dict[str, Any]) -> dict[str, Any]:
+    """A per-gesture mapping whose keys are all gesture names (else a ValueError naming the stray key)."""
+    unknown = sorted(set(value) - set(GESTURES))
+    if unknown:
+        raise ValueError(f"unknown gesture {unknown[0]!r}; expected one of {', '.join(GESTURES)}")
+    return value
+
+
 HandSide = Literal["any", "left", "right"]
 
 
@@ -222,10 +230,7 @@ class LandmarksConfig(_Model):
     @field_validator("hands")
     @classmethod
     def _known_gestures(cls, value: dict[str, Any]) -> dict[str, Any]:
-        unknown = sorted(set(value) - set(GESTURES))
-        if unknown:
-            raise ValueError(f"unknown gesture {unknown[0]!r}; expected one of {', '.join(GESTURES)}")
-        return value
+        return _gesture_keys(value)
 
     @model_validator(mode="after")
     def _ordered(self) -> LandmarksConfig:
@@ -316,10 +321,7 @@ class VisionConfig(_Model):
     @field_validator("cascades", "score_thresholds", "hand_per_box")
     @classmethod
     def _known_gestures(cls, value: dict[str, Any]) -> dict[str, Any]:
-        unknown = sorted(set(value) - set(GESTURES))
-        if unknown:
-            raise ValueError(f"unknown gesture {unknown[0]!r}; expected one of {', '.join(GESTURES)}")
-        return value
+        return _gesture_keys(value)
 
 
 class Binding(_Model):
