@@ -50,12 +50,10 @@ SECRET_WORDS = ("token", "secret", "password")
 
 
 def scrub(value: Any) -> Any:
-    """``value`` (settings as JSON data) without secrets (the console's token, say)."""
+    """``value`` (settings as JSON data) without secrets (the console's token, say): such keys are
+    left out, so the recorded settings still load (with the secret at its default) for ``replay``."""
     if isinstance(value, dict):
-        return {
-            k: ("(not recorded)" if any(w in str(k).lower() for w in SECRET_WORDS) else scrub(v))
-            for k, v in value.items()
-        }
+        return {k: scrub(v) for k, v in value.items() if not any(w in str(k).lower() for w in SECRET_WORDS)}
     if isinstance(value, list):
         return [scrub(v) for v in value]
     return value

@@ -80,7 +80,8 @@ async def test_record_a_flight_then_replay_gives_the_same_commands(tmp_path: Pat
     # replay in-process with the same backend: the same commands come out
     assert "takeoff" in live and "land" in live, live
     factory = functools.partial(make_recognizer, settings.vision, None, "cascades")
-    result = replay_flight(rec, settings, factory, workers=1)
+    # the live flight was in lockstep, which classifies every frame: so does the replay
+    result = replay_flight(rec, settings, factory, classify_hz=None, workers=1)
     assert result.accepted == live
     assert result.classified > 50
 
@@ -96,6 +97,8 @@ async def test_record_a_flight_then_replay_gives_the_same_commands(tmp_path: Pat
             str(folders[0]),
             "--backend",
             "cascades",
+            "--classify-hz",
+            "0",
             "--draw",
             str(out_video),
             "--json",

@@ -146,11 +146,13 @@ def test_secrets_are_not_recorded_with_the_settings() -> None:
         "list": [{"password": "x"}],
         "drone": {"host": "h"},
     }
-    assert scrub(data) == {
-        "console": {"token": "(not recorded)", "bind": "0.0.0.0:8080"},
-        "list": [{"password": "(not recorded)"}],
-        "drone": {"host": "h"},
-    }
+    assert scrub(data) == {"console": {"bind": "0.0.0.0:8080"}, "list": [{}], "drone": {"host": "h"}}
+    # what is left still loads as settings (a replay reads them back)
+    from gesture_daemon.config import Settings, parse_settings
+
+    recorded = scrub(Settings(console={"token": "s3cret-token-0123456789"}).model_dump(mode="json"))
+    assert "token" not in recorded["console"]
+    assert parse_settings(recorded).console.token == ""
 
 
 def test_reading_something_that_is_not_a_flight_names_it(tmp_path: Path) -> None:
