@@ -1,0 +1,128 @@
+"""Keeping the operator in view, end to end: the real daemon and recognizer against the simulator,
+whose camera draws the operator at their bearing and whose drone turns with its yaw.
+
+- (Ten 3 s `go` holds in a row: covered by ``tests/control/test_yaw_closed_loop.py`` on the flight
+  model; the flight on the simulator's video fails with the landmark backend and is open work.)
+- An operator who steps out of the picture is found again by the search turn; one who then stays
+  out is followed by the latched landing.
+- SIGTERM during a search lands.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import os
+import signal
+from datetime import datetime
+from pathlib import Path
+from typing import Any
+
+from gesture_daemon.control.watchdog import FailsafeAction
+from gesture_daemon.daemon import Daemon
+from gesture_daemon.sim.simulator import Simulator
+
+from .harness import Flight, fly, settings_for
+
+TAKEOFF = [{"at": 1.0, "gesture": "palm", "hold": 2.5}]
+
+
+def _t(record: dict[str, Any]) -> float:
+    return datetime.fromisoformat(str(record["timestamp"]).replace("Z", "+00:00")).timestamp()
+
+
+def _scenario_t(sample: dict[str, Any]) -> float:
+    return float(sample.get("scenario_time_s") or 0.0)
+
+
+async def _at_scenario_time(sim: Simulator, t_s: float) -> None:
+    await sim.wait_for(lambda s: _scenario_t(s) >= t_s, 120.0)
+
+
+async def _walk_aside(sim: Simulator, lateral_m: float, seconds: float = 0.4, steps: int = 12) -> None:
+    """The operator walks ``lateral_m`` across the view (positive = to the drone's right) in
+    ``seconds`` of scenario time: a quick side step, faster than the drone turns, so they leave the
+    picture at its edge."""
+    t0 = _scenario_t(sim.state())
+    for i in range(1, steps + 1):
+        await _at_scenario_time(sim, t0 + seconds * i / steps)
+        sim.drone.model.operator_steps_aside(lateral_m / steps)
+
+
+def _settings(tmp_path: Path) -> Any:
+    return settings_for(
+        tmp_path,
+        watchdog={"operator_search_s": 3.0, "operator_search_max_s": 12.0, "operator_lost_land_s": 14.0},
+    )
+
+
+async def test_search_finds_an_operator_who_stepped_out_and_lands_when_they_stay_out(tmp_path: Path) -> None:
+    scenario = {
+        "start_on": "connect",
+        "end": 50,
+        "operator_distance_m": 1.2,
+        "steps": [*TAKEOFF, {"at": 8.0, "gesture": "palm"}, {"at": 24.0, "gesture": "none"}],
+    }
+    seen: dict[str, Any] = {}
+
+    async def during(sim: Simulator, daemon: Daemon) -> None:
+        await _at_scenario_time(sim, 11.0)
+        await _walk_aside(sim, 1.8)  # to about 56 deg off the axis: out of the picture
+        seen["out"] = sim.state()
+        await _at_scenario_time(sim, 21.0)
+        await _walk_aside(sim, -3.5)  # out on the other side; from 24 s no longer gesturing
+
+    flight = await fly(tmp_path, scenario, settings=_settings(tmp_path), during=during, timeout_s=150.0)
+    assert flight.exit_code == 0
+    assert seen["out"]["operator_bearing_deg"] > 42.0
+    searches = [e for e in flight.events("failsafe_triggered") if e["rule"] == "operator_search"]
+    assert len(searches) >= 2, flight.rules_triggered()
+    first = searches[0]
+    assert first["side"] == "right"
+    # found again: the search cleared and the palm was recognised, with the operator back in view
+    cleared = [e for e in flight.events("failsafe_cleared") if e["rule"] == "operator_search"]
+    assert cleared and _t(cleared[0]) > _t(first)
+    found = [e for e in flight.events("gesture_recognized") if _t(e) > _t(first)]
+    assert found and found[0]["gesture"] == "palm"
+    back = [p for p in flight.samples if 19.0 <= _scenario_t(p) <= 21.0]
+    assert back and all(abs(p["operator_bearing_deg"]) < 20.0 for p in back), back[-1]
+    # the second time nobody is found: the latched landing follows operator_lost_land_s later
+    lands = [e for e in flight.events("failsafe_triggered") if e["rule"] == "operator_lost_land"]
+    assert lands and lands[0]["action"] == "land"
+    assert _t(lands[0]) - _t(searches[-1]) > 14.0 - 3.0 - 1.0
+    after = [p["phase"] for p in flight.samples if p["unix_s"] >= _t(lands[0])]
+    assert "landing" in after and after[-1] == "landed"
+
+
+async def test_sigterm_during_a_search_lands(tmp_path: Path) -> None:
+    scenario = {
+        "start_on": "connect",
+        "end": 60,
+        "operator_distance_m": 1.2,
+        "steps": [*TAKEOFF, {"at": 8.0, "gesture": "palm"}],
+    }
+    seen: dict[str, Any] = {}
+
+    async def during(sim: Simulator, daemon: Daemon) -> None:
+        await _at_scenario_time(sim, 10.0)
+        await _walk_aside(sim, 1.8)
+        async with asyncio.timeout(60.0):  # a failure guard only
+            while (
+                daemon._last_decision is None or daemon._last_decision.failsafe is not FailsafeAction.SEARCH
+            ):
+                await asyncio.sleep(0.05)
+        seen["turning"] = sim.state()
+        psi0 = seen["turning"]["psi_deg"]
+        await sim.wait_for(lambda st: abs((st["psi_deg"] - psi0 + 180.0) % 360.0 - 180.0) > 5.0, 20.0)
+        seen["turned"] = sim.state()
+        os.kill(os.getpid(), signal.SIGTERM)
+
+    flight: Flight = await fly(
+        tmp_path, scenario, settings=_settings(tmp_path), during=during, timeout_s=120.0
+    )
+    assert flight.exit_code == 0
+    assert seen["turned"]["phase"] in ("hovering", "flying")  # it was turning when the signal came
+    requested = flight.events("shutdown_requested")
+    assert requested and requested[0]["reason"] == "SIGTERM"
+    after = [p["phase"] for p in flight.samples if p["unix_s"] >= _t(requested[0])]
+    assert "landing" in after and after[-1] == "landed"
+    assert _scenario_t(flight.samples[-1]) < 40.0  # it did not wait for the scenario's end
