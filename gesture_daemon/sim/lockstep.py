@@ -13,9 +13,13 @@ simulator already runs on ``loop.time()`` (its 200 Hz tick, navdata, the video f
 scenario, faults), and so do ``asyncio.sleep`` and every timeout, so they all stop with it; the daemon
 must be built with ``clock=lockstep.now`` (``Simulator.clock``) so its links, pilot and age gate use
 the same time. The clock does not follow real time: a metronome thread asks the loop for a beat
-every 5 ms, and each beat the loop runs advances it by 5 ms, unless a frame holds it. So simulated
-time never runs faster than real time, and a loop starved by a busy machine loses time rather than
-leaping over it (no navdata silence, no late command tick that the simulated world did not see).
+every ``step_s / speed`` of real time (``speed`` 1: every 5 ms), and each beat the loop runs advances
+it by 5 ms, unless a frame holds it. So simulated time never runs faster than ``speed`` times real
+time, and a loop starved by a busy machine loses time rather than leaping over it (no navdata
+silence, no late command tick that the simulated world did not see). ``speed`` above 1 (the
+end-to-end tests) only shortens the real wait between frames: the metronome never asks for a beat
+before the last one ran, and while a frame holds the clock it beats at the real ``step_s`` (only to
+notice ``max_pause_s``) and is woken the moment the frame is classified.
 I/O and executor results still arrive while the clock stands (they wake the loop), so the frame's
 journey completes. A frame the daemon will not classify (dropped by back-pressure, sent before the
 first IDR of a connection, or a delay fault) releases the clock at once; any other wait ends after
@@ -32,6 +36,7 @@ the recognizer; touch anything but the clock of the loop it was installed on.
 from __future__ import annotations
 
 import asyncio
+import math
 import threading
 import time
 from collections.abc import Callable
@@ -53,9 +58,15 @@ class Lockstep:
         step_s: float = STEP_S,
         real: Callable[[], float] = time.monotonic,
         metronome: bool = True,
+        speed: float = 1.0,
     ) -> None:
+        if not speed >= 1.0:  # also refuses NaN
+            raise ValueError(
+                f"lockstep speed must be 1 or more (math.inf: as fast as the loop runs), got {speed}"
+            )
         self.max_pause_s = max_pause_s
         self.step_s = step_s
+        self.speed = speed
         self._real = real
         self._metronome_wanted = metronome
         self._loop: asyncio.AbstractEventLoop | None = None
@@ -67,6 +78,9 @@ class Lockstep:
         self._synced = False
         self._suspended = False  # after a timeout: no pausing until the daemon classifies again
         self._beat_pending = False
+        self._wake = (
+            threading.Event()
+        )  # the metronome's wait ends early: a beat ran, or a frame was classified
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
         self.frames_gated = 0
@@ -96,6 +110,7 @@ class Lockstep:
         if self._loop is None:
             return
         self._stop.set()
+        self._wake.set()
         if self._thread is not None:
             self._thread.join(timeout=1.0)
             self._thread = None
@@ -142,14 +157,28 @@ class Lockstep:
 
     def _metronome(self) -> None:
         loop = self._loop
-        while loop is not None and not self._stop.wait(self.step_s):
+        fast = 0.0 if math.isinf(self.speed) else self.step_s / self.speed
+        while loop is not None and not self._stop.is_set():
+            # Paced at step_s / speed; at the real step_s while a frame holds the clock (then the
+            # beats only watch max_pause_s, and the frame's classification wakes this wait).
+            self._wake.wait(self.step_s if self._paused_at is not None else fast)
+            self._wake.clear()
+            if self._stop.is_set():
+                return
             if self._beat_pending:
+                if self.speed > 1.0:  # wait for the beat asked for to run (it sets _wake)
+                    self._wake.wait(self.step_s)
                 continue
             self._beat_pending = True
             try:
-                loop.call_soon_threadsafe(self.beat)
+                loop.call_soon_threadsafe(self._beat_and_wake)
             except RuntimeError:  # the loop closed
                 return
+
+    def _beat_and_wake(self) -> None:
+        self.beat()
+        if self.speed > 1.0:
+            self._wake.set()  # the next beat may be asked for at once
 
     def _pause(self) -> None:
         if self._paused_at is None:
@@ -158,6 +187,8 @@ class Lockstep:
     def _resume(self) -> None:
         if self._paused_at is not None:
             self._paused_total += self._real() - self._paused_at
+            if self.speed > 1.0:
+                self._wake.set()  # the metronome slept at the real step: beat again now
         self._paused_at = None
         self._waiting_for = None
 

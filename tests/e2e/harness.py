@@ -10,6 +10,7 @@ from __future__ import annotations
 import asyncio
 import io
 import json
+import math
 import time
 from collections.abc import Awaitable, Callable
 from dataclasses import dataclass, field
@@ -20,6 +21,7 @@ from gesture_daemon.commands.run import _with_sim_ports
 from gesture_daemon.config import Settings, parse_settings
 from gesture_daemon.daemon import Daemon
 from gesture_daemon.logs import configure_logging
+from gesture_daemon.sim.lockstep import Lockstep
 from gesture_daemon.sim.scenario import parse_scenario
 from gesture_daemon.sim.simulator import SimPorts, Simulator
 
@@ -86,14 +88,20 @@ async def fly(
 
     ``lockstep`` (the default): simulated time waits for the recognizer (``sim/lockstep.py``), so
     what the daemon commands does not depend on how fast or busy this machine is; ``timeout_s`` and
-    every wait in ``during`` are then in simulated seconds. ``lockstep=False`` flies in real time,
-    for the tests that assert only what must hold at any speed.
+    every wait in ``during`` are then in simulated seconds. The clock may run faster than real time
+    between frames (``speed`` infinite): the frames still hold it, so the flight is the same, only
+    shorter to wait for. ``lockstep=False`` flies in real time, for the tests that assert only what
+    must hold at any speed.
     """
     settings = settings or settings_for(tmp_path)
     stream = io.StringIO()
     configure_logging("info", "json", stream=stream)
     sim = Simulator(
-        settings, parse_scenario(scenario), SimPorts.free(), camera_factory=camera_factory, lockstep=lockstep
+        settings,
+        parse_scenario(scenario),
+        SimPorts.free(),
+        camera_factory=camera_factory,
+        lockstep=Lockstep(speed=math.inf) if lockstep else False,
     )
     await sim.start()
     samples: list[dict[str, Any]] = []

@@ -69,13 +69,14 @@ async def test_search_finds_an_operator_who_stepped_out_and_lands_when_they_stay
         await _walk_aside(sim, 1.8)  # to about 56 deg off the axis: out of the picture
         seen["out"] = sim.state()
         await _at_scenario_time(sim, 21.0)
-        await _walk_aside(sim, -3.5)  # out on the other side; from 24 s no longer gesturing
+        # out on the other side, at the first walk's pace; from 24 s no longer gesturing
+        await _walk_aside(sim, -3.5, seconds=0.8, steps=24)
 
     flight = await fly(tmp_path, scenario, settings=_settings(tmp_path), during=during, timeout_s=150.0)
     assert flight.exit_code == 0
     assert seen["out"]["operator_bearing_deg"] > 42.0
     searches = [e for e in flight.events("failsafe_triggered") if e["rule"] == "operator_search"]
-    assert len(searches) >= 2, flight.rules_triggered()
+    assert searches, flight.rules_triggered()
     first = searches[0]
     assert first["side"] == "right"
     # found again: the search cleared and the palm was recognised, with the operator back in view
@@ -85,10 +86,15 @@ async def test_search_finds_an_operator_who_stepped_out_and_lands_when_they_stay
     assert found and found[0]["gesture"] == "palm"
     back = [p for p in flight.samples if 19.0 <= _scenario_t(p) <= 21.0]
     assert back and all(abs(p["operator_bearing_deg"]) < 20.0 for p in back), back[-1]
-    # the second time nobody is found: the latched landing follows operator_lost_land_s later
+    # The second time they leave on the left and nobody is found: the latched landing follows
+    # operator_lost_land_s (14 s) after the last sighting (the release comes up to a second after it).
+    # Whether a search turn runs first depends on where in the picture the hand was last seen.
+    released = flight.events("gesture_released")[-1]
+    assert released["bearing_deg"] < 0.0, released
     lands = [e for e in flight.events("failsafe_triggered") if e["rule"] == "operator_lost_land"]
     assert lands and lands[0]["action"] == "land"
-    assert _t(lands[0]) - _t(searches[-1]) > 14.0 - 3.0 - 1.0
+    unseen = lands[0]["control_time_s"] - released["control_time_s"]
+    assert 14.0 - 1.5 < unseen <= 14.0 + 0.1, unseen
     after = [p["phase"] for p in flight.samples if p["unix_s"] >= _t(lands[0])]
     assert "landing" in after and after[-1] == "landed"
 

@@ -8,6 +8,7 @@ still arrive, and a starved loop loses time instead of leaping over it.
 from __future__ import annotations
 
 import asyncio
+import math
 import time
 
 import pytest
@@ -153,5 +154,34 @@ async def test_a_starved_loop_loses_time_instead_of_leaping() -> None:
         assert loop.time() == t0  # no beat could run meanwhile
         await _until(lambda: loop.time() > t0)
         assert loop.time() - t0 <= 2 * STEP + 1e-9  # at most the one beat that was waiting
+    finally:
+        ls.uninstall()
+
+
+@pytest.mark.parametrize("speed", [0.5, 0.0, -1.0, float("nan")])
+def test_a_speed_below_real_time_is_refused(speed: float) -> None:
+    with pytest.raises(ValueError, match="speed"):
+        Lockstep(speed=speed)
+
+
+async def test_unbounded_speed_still_stands_for_a_frame_and_beats_one_step_at_a_time() -> None:
+    loop = asyncio.get_running_loop()
+    ls = Lockstep(max_pause_s=60.0, step_s=STEP, speed=math.inf)
+    ls.install(loop)
+    try:
+        t0 = loop.time()
+        await asyncio.sleep(0.2)  # 40 beats, asked for back to back
+        advanced = loop.time() - t0
+        assert advanced >= 0.2
+        assert advanced == pytest.approx(round(advanced / STEP) * STEP)  # whole beats only
+        ls.connection_started()
+        ls.frame_begin()
+        ls.frame_sent(1, keyframe=True)
+        stood = loop.time()
+        spent = await loop.run_in_executor(None, _spin, 0.05)
+        assert spent >= 0.05 and loop.time() == stood  # however fast it may run, a frame holds it
+        ls.frame_classified(1)
+        await _until(lambda: loop.time() > stood)
+        assert (ls.frames_gated, ls.timeouts) == (1, 0)
     finally:
         ls.uninstall()
