@@ -4,6 +4,9 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 HANDS  ?= ../shared/data/hands-real
+# pytest processes (pytest-xdist): `auto` is one per core; the end-to-end flights run in lockstep,
+# so what they assert does not depend on how many share the machine.
+TEST_WORKERS ?= auto
 
 .PHONY: run test lint typecheck pytest bench cascades models install uninstall clean
 
@@ -33,7 +36,7 @@ typecheck: $(STAMP)
 	$(BIN)/mypy
 
 pytest: $(STAMP) models
-	$(BIN)/python -m pytest -q -p no:cacheprovider
+	$(BIN)/python -m pytest -q -p no:cacheprovider -n $(TEST_WORKERS) --durations=15
 
 bench: $(STAMP)
 	for f in benchmarks/bench_*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done
