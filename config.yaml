@@ -33,6 +33,8 @@ drone:
   navdata_local_port: 0
   # Live video codec to request (`video:video_codec`). Default: h264_360p.
   video_codec: h264_360p
+  # Live video frame rate to request (`video:codec_fps`); fewer frames to decode and classify on a slow ground station. Default: 30.
+  video_fps: 30
   # Multiconfig session id, 8 hex digits. Default: 4a1d0c3e.
   session_id: 4a1d0c3e
   # Multiconfig profile id, 8 hex digits. Default: 6a7e5f21.

@@ -90,6 +90,12 @@ class DroneConfig(_Model):
     video_codec: Literal["h264_360p", "h264_720p"] = Field(
         "h264_360p", description="Live video codec to request (`video:video_codec`)."
     )
+    video_fps: int = Field(
+        30,
+        ge=5,
+        le=30,
+        description="Live video frame rate to request (`video:codec_fps`); fewer frames to decode and classify on a slow ground station.",
+    )
     session_id: str = Field(
         "4a1d0c3e", pattern=r"^[0-9a-f]{8}$", description="Multiconfig session id, 8 hex digits."
     )

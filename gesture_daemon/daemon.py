@@ -292,6 +292,7 @@ class Daemon:
             ("control:control_vz_max", f"{d.control_vz_max_mm_s:f}", True),
             ("control:control_yaw", f"{d.control_yaw_rad_s:f}", True),
             ("video:video_codec", str(_VIDEO_CODECS[d.video_codec]), True),
+            ("video:codec_fps", str(d.video_fps), True),
         ]
         if self.navdata.demo and self.navdata.navdata_options is not None:
             # APPLI-category: the link's own bootstrap sends it before the session exists, where

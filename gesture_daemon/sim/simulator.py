@@ -53,7 +53,7 @@ from gesture_daemon.sim.lockstep import Lockstep
 from gesture_daemon.sim.navdata_server import NavdataServer
 from gesture_daemon.sim.scenario import Scenario, ScenarioClock
 from gesture_daemon.sim.video_encoder import VideoMode, mode_for_codec
-from gesture_daemon.sim.video_server import CameraView, FrameSource, VideoServer
+from gesture_daemon.sim.video_server import FPS, CameraView, FrameSource, VideoServer
 from gesture_daemon.synth.live import OperatorCamera
 
 TICK_HZ = 200
@@ -252,6 +252,7 @@ class Simulator:
             self._video = VideoServer(
                 view=self._camera_view,
                 mode=self._video_mode,
+                fps=self._video_fps,
                 camera_factory=self._camera_factory,
                 faults=self._faults,
                 offline=self._faults.rebooting,
@@ -458,6 +459,9 @@ class Simulator:
 
     def _video_mode(self) -> VideoMode:
         return mode_for_codec(self.drone.config.get_int("video:video_codec", 129))
+
+    def _video_fps(self) -> int:
+        return self.drone.config.get_int("video:codec_fps", FPS)
 
     def _camera_view(self) -> CameraView:
         m = self.drone.model

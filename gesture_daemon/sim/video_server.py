@@ -1,7 +1,8 @@
 """The live video endpoint of the simulated drone (TCP, port 5555 on a real drone).
 
 Owns: the TCP server that streams PaVE-framed H.264 to one client at a time (a second connection is
-closed at once, as the drone's single video socket behaves), the 30 frames/s pacing, rendering the
+closed at once, as the drone's single video socket behaves), the frame pacing (``video:codec_fps``,
+30 frames/s unless the client asked for fewer), rendering the
 operator through a ``FrameSource`` and encoding in a worker thread (``asyncio.to_thread``) so the
 event loop never blocks, the video faults (stall, corrupt bytes, latency, TCP drop), and
 backpressure: when the client reads too slowly, frames are dropped up to the next IDR, like the
@@ -77,6 +78,7 @@ class VideoServer:
         *,
         view: Callable[[], CameraView],
         mode: Callable[[], VideoMode],
+        fps: Callable[[], int] = lambda: FPS,
         camera_factory: Callable[[int, int], FrameSource],
         faults: ActiveFaults,
         offline: Callable[[], bool],
@@ -88,6 +90,7 @@ class VideoServer:
     ) -> None:
         self._view = view
         self._mode = mode
+        self._fps = fps
         self._camera_factory = camera_factory
         self._faults = faults
         self._offline = offline
@@ -182,20 +185,22 @@ class VideoServer:
                 if now < next_t:
                     await asyncio.sleep(next_t - now)
                     now = loop.time()
-                next_t = max(next_t + 1.0 / FPS, now)  # skip missed ticks rather than bursting
-                # Frame numbers follow the drone's clock (30 per second since boot) and never repeat.
-                frame_number = max(int((now - self._boot_s()) * FPS), last_frame_number + 1)
+                fps = min(max(self._fps(), 1), FPS)  # video:codec_fps, at most the camera's 30
+                next_t = max(next_t + 1.0 / fps, now)  # skip missed ticks rather than bursting
+                # Frame numbers follow the drone's clock (fps per second since boot) and never repeat.
+                frame_number = max(int((now - self._boot_s()) * fps), last_frame_number + 1)
                 last_frame_number = frame_number
                 if self._offline():
                     break
                 mode = self._mode()
-                if encoder is None or encoder.mode != mode:
+                if encoder is None or encoder.mode != mode or encoder.fps != fps:
                     if encoder is not None:
                         encoder.close()
                         self._emit(
-                            "sim_video_mode_changed", {"codec": mode.codec, "width": mode.display_width}
+                            "sim_video_mode_changed",
+                            {"codec": mode.codec, "width": mode.display_width, "fps": fps},
                         )
-                    encoder = H264Encoder(mode, fps=FPS, gop=GOP)
+                    encoder = H264Encoder(mode, fps=fps, gop=GOP)
                     encoded_any = False
                 if camera is None or camera_size != (mode.display_width, mode.display_height):
                     camera = self._camera_factory(mode.display_width, mode.display_height)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+import itertools
 import socket
 from collections.abc import AsyncIterator, Iterator
 
@@ -158,6 +159,27 @@ async def test_720p_with_config_ids(sim: Simulator, nav: NavdataClient, atc: AtC
     pictures = video.decode(big)
     assert pictures and pictures[-1].shape == (720, 1280, 3)
     await video.close()
+
+
+async def test_codec_fps_in_the_session_slows_the_stream(
+    sim: Simulator, nav: NavdataClient, atc: AtClient
+) -> None:
+    await bootstrap(nav, atc)
+    video = VideoClient()
+    await video.connect(sim.ports.video)
+    before = await video.read_frames(8)
+    atc.send([at.config_ids("4a1d0c3e", "6a7e5f21", "9c0b1d7a"), at.config("video:codec_fps", 15)])
+    await nav.until(lambda n: n.flag(StateFlag.COMMAND_ACK), 1.0)
+    frames = await video.read_frames(40)
+    await video.close()
+    # Frames are paced at 1/fps at least (a busy machine only spaces them further apart): at 30 fps
+    # some pair of neighbours is 33 ms apart, at 15 fps none is closer than 66 ms.
+    gaps = [b.header.timestamp_ms - a.header.timestamp_ms for a, b in itertools.pairwise(before)]
+    assert min(gaps) < 50, gaps
+    late = frames[-16:]
+    gaps = [b.header.timestamp_ms - a.header.timestamp_ms for a, b in itertools.pairwise(late)]
+    assert min(gaps) >= 65, gaps
+    assert video.decode(late)
 
 
 async def test_68_byte_headers_when_configured() -> None:
