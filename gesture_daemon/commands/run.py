@@ -15,6 +15,17 @@ from gesture_daemon.errors import UserInputError
 from gesture_daemon.logs import configure_logging
 
 
+def _speed(text: str) -> float:
+    """``--lockstep-speed``: a number of at least 1, or ``inf``."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of at least 1 or 'inf', got {text!r}") from None
+    if not value >= 1.0:
+        raise argparse.ArgumentTypeError(f"expected a number of at least 1 or 'inf', got {text!r}")
+    return value
+
+
 def register(sub: Any) -> None:
     p = sub.add_parser("run", help="fly the drone by gestures (the daemon)")
     p.add_argument("--config", type=Path, default=None, help="config file (default: built-in defaults)")
@@ -31,6 +42,14 @@ def register(sub: Any) -> None:
         "--lockstep",
         action="store_true",
         help="with --simulate: simulated time waits for the recognizer (same flight on a slow machine)",
+    )
+    p.add_argument(
+        "--lockstep-speed",
+        type=_speed,
+        default=1.0,
+        metavar="X",
+        help="with --lockstep: let simulated time run up to X times real time between frames "
+        "(default 1, as a person watching expects; `inf`: as fast as the machine goes)",
     )
     p.add_argument("--narrate", action="store_true", help="print readable progress and a summary")
     p.add_argument(
@@ -109,6 +128,8 @@ async def _main(
     camera = None
     if args.lockstep and not simulate:
         raise UserInputError("--lockstep needs --simulate (or drone.host: sim)")
+    if args.lockstep_speed != 1.0 and not args.lockstep:
+        raise UserInputError("--lockstep-speed needs --lockstep")
     if simulate:
         from gesture_daemon.sim.camera_args import camera_from_args
         from gesture_daemon.sim.scenario import load_scenario
@@ -116,8 +137,14 @@ async def _main(
 
         scenario = load_scenario(args.scenario) if args.scenario is not None else None
         camera = camera_from_args(args)
+        from gesture_daemon.sim.lockstep import Lockstep
+
         simulator = Simulator(
-            settings, scenario, SimPorts.free(), camera_factory=camera, lockstep=args.lockstep
+            settings,
+            scenario,
+            SimPorts.free(),
+            camera_factory=camera,
+            lockstep=Lockstep(speed=args.lockstep_speed) if args.lockstep else False,
         )
         await simulator.start()
         settings = _with_sim_ports(settings, simulator.ports)
