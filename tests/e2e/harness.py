@@ -21,7 +21,7 @@ from gesture_daemon.commands.run import _with_sim_ports
 from gesture_daemon.config import Settings, parse_settings
 from gesture_daemon.daemon import Daemon
 from gesture_daemon.logs import configure_logging
-from gesture_daemon.sim.lockstep import Lockstep
+from gesture_daemon.sim.lockstep import DEFAULT_MAX_PAUSE_S, Lockstep
 from gesture_daemon.sim.scenario import parse_scenario
 from gesture_daemon.sim.simulator import SimPorts, Simulator
 
@@ -83,6 +83,7 @@ async def fly(
     daemon_class: type[Daemon] = Daemon,
     camera_factory: Callable[[int, int], Any] | None = None,
     lockstep: bool = True,
+    lockstep_max_pause_s: float = DEFAULT_MAX_PAUSE_S,
 ) -> Flight:
     """Fly ``scenario`` with the daemon; return when the daemon exits (or fail after ``timeout_s``).
 
@@ -91,7 +92,8 @@ async def fly(
     every wait in ``during`` are then in simulated seconds. The clock may run faster than real time
     between frames (``speed`` infinite): the frames still hold it, so the flight is the same, only
     shorter to wait for. ``lockstep=False`` flies in real time, for the tests that assert only what
-    must hold at any speed.
+    must hold at any speed. ``lockstep_max_pause_s``: real seconds a frame may hold the clock (a
+    test that wedges the classifiers on purpose waits less).
     """
     settings = settings or settings_for(tmp_path)
     stream = io.StringIO()
@@ -101,7 +103,7 @@ async def fly(
         parse_scenario(scenario),
         SimPorts.free(),
         camera_factory=camera_factory,
-        lockstep=Lockstep(speed=math.inf) if lockstep else False,
+        lockstep=Lockstep(lockstep_max_pause_s, speed=math.inf) if lockstep else False,
     )
     await sim.start()
     samples: list[dict[str, Any]] = []

@@ -1,8 +1,11 @@
 """`make run`'s flight, end to end: the CLI, the simulator, the real recognizer, with each backend.
 
-Runs exactly what `make run` runs (with pictures and logs sent to a temporary folder) and checks the
+Runs what `make run` runs (with pictures and logs sent to a temporary folder, and simulated time let
+run faster than real time between frames: `--lockstep-speed inf`, the same flight) and checks the
 flight in the simulator's own track: take off, left, right, forward, back, hover, picture, a navdata
-blackout that the watchdog answers, and the landing.
+blackout that the watchdog answers, and the landing. The paper's cascades take several times longer
+per frame than the landmarks, so their flight asks the drone for 15 frames/s (`drone.video_fps`), as
+a slow ground station would.
 """
 
 from __future__ import annotations
@@ -32,6 +35,8 @@ def test_make_run_demo_flight(tmp_path: Path, backend: str) -> None:
     config["vision"]["backend"] = backend
     config["pictures"]["dir"] = str(tmp_path / "pictures")
     config["vision"]["cascades_dir"] = str(ROOT / "cascades")
+    if backend == "cascades":
+        config["drone"]["video_fps"] = 15
     cfg = tmp_path / "config.yaml"
     cfg.write_text(yaml.safe_dump(config))
     summary_file = tmp_path / "summary.json"
@@ -44,6 +49,8 @@ def test_make_run_demo_flight(tmp_path: Path, backend: str) -> None:
             "run",
             "--simulate",
             "--lockstep",
+            "--lockstep-speed",
+            "inf",
             "--scenario",
             str(ROOT / "scenarios" / "demo.yaml"),
             "--config",

@@ -1,7 +1,9 @@
 """Every watchdog rule, triggered by a fault the simulator injects, acting on the real drone link.
 
 Each flight takes off on the operator's palm (the real recognizer on the simulator's video), then
-the faults strike. Assertions read the daemon's own log and the simulated drone's track.
+the faults strike. Assertions read the daemon's own log and the simulated drone's track. The daemon
+asks for 15 frames/s (`drone.video_fps`): the rules watch links and time, not the frame rate, and
+the flights cost half as much to wait for.
 """
 
 from __future__ import annotations
@@ -18,7 +20,12 @@ from gesture_daemon.vision.cascades.recognizer import Recognizer
 
 from .harness import Flight, fly, settings_for
 
-TAKEOFF = [{"at": 0.5, "gesture": "palm", "hold": 1.8}]
+TAKEOFF = [{"at": 0.5, "gesture": "palm", "hold": 2.5}]
+VIDEO = {"video_fps": 15}
+
+
+def _settings(tmp_path: Path, **sections: dict[str, Any]) -> Any:
+    return settings_for(tmp_path, drone=VIDEO, **sections)
 
 
 def _phase_after(flight: Flight, rule: str) -> list[str]:
@@ -31,7 +38,7 @@ def _phase_after(flight: Flight, rule: str) -> list[str]:
 
 
 async def test_link_faults_hover_then_clear_and_low_battery_lands(tmp_path: Path) -> None:
-    settings = settings_for(tmp_path, watchdog={"video_land_s": 30.0})
+    settings = _settings(tmp_path, watchdog={"video_land_s": 30.0})
     scenario = {
         "end": 24,
         "steps": TAKEOFF,
@@ -58,7 +65,7 @@ async def test_link_faults_hover_then_clear_and_low_battery_lands(tmp_path: Path
 
 
 async def test_long_navdata_blackout_lands_and_ceiling_descends(tmp_path: Path) -> None:
-    settings = settings_for(tmp_path, watchdog={"ceiling_m": 0.7})
+    settings = _settings(tmp_path, watchdog={"ceiling_m": 0.7})
     scenario = {
         "end": 26,
         "steps": TAKEOFF,
@@ -80,7 +87,7 @@ async def test_long_navdata_blackout_lands_and_ceiling_descends(tmp_path: Path) 
 
 
 async def test_operator_too_close_backs_off_and_lost_video_lands(tmp_path: Path) -> None:
-    settings = settings_for(tmp_path, watchdog={"video_land_s": 3.0})
+    settings = _settings(tmp_path, watchdog={"video_land_s": 3.0})
     scenario = {
         "end": 24,
         "operator_distance_m": 1.6,
@@ -102,7 +109,7 @@ async def test_operator_too_close_backs_off_and_lost_video_lands(tmp_path: Path)
 
 async def test_motor_fault_stops_motion_and_lands(tmp_path: Path) -> None:
     scenario = {"end": 16, "steps": TAKEOFF, "faults": [{"at": 9, "fault": "motors", "duration": 3}]}
-    flight = await fly(tmp_path, scenario)
+    flight = await fly(tmp_path, scenario, settings=_settings(tmp_path))
     assert flight.exit_code == 0
     actions = {e["rule"]: e["action"] for e in flight.events("failsafe_triggered")}
     fault_rules = [r for r in actions if "motor" in r or "fault" in r or "emergency" in r]
@@ -127,7 +134,7 @@ class PausableRecognizer:
 
 
 async def test_pipeline_stall_hovers_and_wedged_daemon_stops_keepalive(tmp_path: Path) -> None:
-    settings = settings_for(tmp_path)
+    settings = _settings(tmp_path)
     PausableRecognizer.gate.set()
 
     def factory() -> PausableRecognizer:
@@ -145,7 +152,14 @@ async def test_pipeline_stall_hovers_and_wedged_daemon_stops_keepalive(tmp_path:
         PausableRecognizer.gate.set()
 
     scenario = {"end": 24, "steps": TAKEOFF}
-    flight = await fly(tmp_path, scenario, settings=settings, recognizer_factory=factory, during=during)
+    flight = await fly(
+        tmp_path,
+        scenario,
+        settings=settings,
+        recognizer_factory=factory,
+        during=during,
+        lockstep_max_pause_s=2.0,  # the wedged frame holds the clock this long, then it runs on
+    )
     assert flight.exit_code == 0
     assert any(r.startswith("pipeline") for r in flight.rules_triggered()), flight.rules_triggered()
     assert seen["healthy_while_wedged"] is False

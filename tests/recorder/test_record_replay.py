@@ -28,6 +28,10 @@ VISION = {"backend": "cascades", "min_size_px": 56}
 scales, most of a sweep's cost, are skipped and a loaded machine's classifiers keep up. Record and
 replay use the same settings (the replay takes them from ``flight.json``)."""
 
+DRONE = {"video_fps": 15}
+"""The daemon asks for 15 frames/s: the cascades take several times longer per frame than the
+landmarks, and in lockstep the test waits for every frame (twice: the flight and its re-flight)."""
+
 SCENARIO = {
     "start_on": "connect",  # the clock starts with the daemon's first datagram
     "operator_distance_m": 1.0,
@@ -42,7 +46,7 @@ SCENARIO = {
 
 async def test_record_a_flight_then_replay_gives_the_same_commands(tmp_path: Path) -> None:
     flights = tmp_path / "flights"
-    settings = settings_for(tmp_path, record={"dir": str(flights)}, vision=VISION)
+    settings = settings_for(tmp_path, record={"dir": str(flights)}, vision=VISION, drone=DRONE)
     flight = await fly(tmp_path, SCENARIO, settings=settings)
     assert flight.exit_code == 0
     live = flight.accepted()
@@ -123,7 +127,7 @@ async def test_record_a_flight_then_replay_gives_the_same_commands(tmp_path: Pat
         again = await fly(
             tmp_path / "again",
             {"start_on": "connect", "end": SCENARIO["end"], "steps": [{"at": 0, "gesture": "none"}]},
-            settings=settings_for(tmp_path / "again", vision=VISION),
+            settings=settings_for(tmp_path / "again", vision=VISION, drone=DRONE),
             camera_factory=camera,
         )
     finally:
@@ -136,7 +140,9 @@ async def test_record_a_flight_then_replay_gives_the_same_commands(tmp_path: Pat
 
 async def test_a_full_cap_stops_recording_once_and_the_flight_goes_on(tmp_path: Path) -> None:
     flights = tmp_path / "flights"
-    settings = settings_for(tmp_path, record={"dir": str(flights), "max_total_mb": 0.1}, vision=VISION)
+    settings = settings_for(
+        tmp_path, record={"dir": str(flights), "max_total_mb": 0.1}, vision=VISION, drone=DRONE
+    )
     flight = await fly(tmp_path, SCENARIO, settings=settings)
     assert flight.exit_code == 0
     stopped = flight.events("record_stopped")
