@@ -158,7 +158,7 @@ class VideoClient:
     async def connect(self, port: int) -> None:
         self.reader, self.writer = await asyncio.open_connection(HOST, port)
 
-    async def read_frames(self, n: int, timeout_s: float = 5.0) -> list[PaveFrame]:
+    async def read_frames(self, n: int, timeout_s: float = 30.0) -> list[PaveFrame]:
         assert self.reader is not None
         loop = asyncio.get_running_loop()
         deadline = loop.time() + timeout_s

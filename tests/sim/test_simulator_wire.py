@@ -6,6 +6,7 @@ import asyncio
 import itertools
 import socket
 from collections.abc import AsyncIterator, Iterator
+from typing import Any
 
 import numpy as np
 import pytest
@@ -161,25 +162,43 @@ async def test_720p_with_config_ids(sim: Simulator, nav: NavdataClient, atc: AtC
     await video.close()
 
 
-async def test_codec_fps_in_the_session_slows_the_stream(
-    sim: Simulator, nav: NavdataClient, atc: AtClient
-) -> None:
-    await bootstrap(nav, atc)
+async def test_codec_fps_in_the_session_slows_the_stream() -> None:
+    # In lockstep, with this test acknowledging each frame as a daemon would, the stream's
+    # timestamps are simulated time: the pacing shows exactly (to the clock's 5 ms beat), however
+    # busy the machine is.
+    sim = Simulator(Settings(), None, SimPorts.free(), lockstep=True)
+    await sim.start()
+    nav = NavdataClient(sim.ports.navdata)
+    atc = AtClient(sim.ports.at)
     video = VideoClient()
-    await video.connect(sim.ports.video)
-    before = await video.read_frames(8)
-    atc.send([at.config_ids("4a1d0c3e", "6a7e5f21", "9c0b1d7a"), at.config("video:codec_fps", 15)])
-    await nav.until(lambda n: n.flag(StateFlag.COMMAND_ACK), 1.0)
-    frames = await video.read_frames(40)
-    await video.close()
-    # Frames are paced at 1/fps at least (a busy machine only spaces them further apart): at 30 fps
-    # some pair of neighbours is 33 ms apart, at 15 fps none is closer than 66 ms.
-    gaps = [b.header.timestamp_ms - a.header.timestamp_ms for a, b in itertools.pairwise(before)]
-    assert min(gaps) < 50, gaps
-    late = frames[-16:]
-    gaps = [b.header.timestamp_ms - a.header.timestamp_ms for a, b in itertools.pairwise(late)]
-    assert min(gaps) >= 65, gaps
-    assert video.decode(late)
+    try:
+        await bootstrap(nav, atc)
+        await video.connect(sim.ports.video)
+
+        async def frames(n: int) -> list[Any]:
+            got = []
+            for _ in range(n):
+                (f,) = await video.read_frames(1, timeout_s=60.0)
+                sim.frame_classified(f.header.frame_number)
+                got.append(f)
+            return got
+
+        def gaps(fs: list[Any]) -> set[int]:
+            return {b.header.timestamp_ms - a.header.timestamp_ms for a, b in itertools.pairwise(fs)}
+
+        before = await frames(8)
+        assert gaps(before) <= set(range(29, 37)), gaps(before)  # 30 frames/s
+        atc.send([at.config_ids("4a1d0c3e", "6a7e5f21", "9c0b1d7a"), at.config("video:codec_fps", 15)])
+        await nav.until(lambda n: n.flag(StateFlag.COMMAND_ACK), 5.0)
+        after = (await frames(30))[-16:]
+        assert gaps(after) <= set(range(64, 72)), gaps(after)  # 15 frames/s
+        assert video.decode(after)
+    finally:
+        await video.close()
+        await atc.stop_loop()
+        atc.close()
+        nav.close()
+        await sim.stop()
 
 
 async def test_68_byte_headers_when_configured() -> None:
