@@ -6,12 +6,15 @@ distance and its height in pixels. Must not: draw anything or read configuration
 The focal length follows ``gesture_daemon.config.CameraConfig.focal_px`` exactly:
 ``f = (diagonal / 2) / tan(fov / 2)``; for 640x360 and 92° that is about 354.6 px.
 
-"Hand height" is defined once for the whole project: the vertical extent, in the image, of the
-hand's tight bounding box (from the wrist crease to the topmost point of the gesture's silhouette,
-forearm excluded) when the hand is held at its gesture's base orientation with no in-plane tilt.
-The renderer scales every gesture so that this extent is ``hand_height_m`` (0.19 m by default) at
-the scene's distance, so the recognizer can turn a box height straight into a distance with
-:func:`distance_from_height_px`. At 3 ft (0.9144 m) this gives about 74 px; at 2.5 m about 27 px.
+"Hand height" is the vertical extent, in the image, of the open hand's tight bounding box (from
+the wrist crease to the fingertips, forearm excluded) held upright with no in-plane tilt:
+``hand_height_m`` (0.19 m by default) at the scene's distance. At 3 ft (0.9144 m) this gives about
+74 px; at 2.5 m about 27 px. How the renderer scales the other gestures depends on the look
+(``synth.render._sizing_height``): in the ``stylized`` look (the cascades') every gesture's own box
+is this tall, so a box height turns straight into a distance with :func:`distance_from_height_px`
+(and the cascades' per-gesture ``hand_per_box``); in the ``realistic`` look one hand is drawn
+whatever it shows, as a real hand is, so a fist's box is about 0.6 and a sideways go's about 0.5 of
+it (the landmark backend reads the hand's own size, not its box).
 """
 
 from __future__ import annotations

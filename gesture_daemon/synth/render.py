@@ -35,7 +35,9 @@ from gesture_daemon.synth.hand import (
     STYLES,
     Capsule,
     HandGeometry,
+    HandShape,
     Slab,
+    base_pose,
     build_hand,
     forearm,
     jittered_pose,
@@ -149,7 +151,8 @@ class SceneTruth:
     width: int
     height: int
     hand_height_px: float | None
-    """Upright hand height the camera model asks for at this distance (box height at zero tilt)."""
+    """Upright open hand height the camera model asks for at this distance (the palm's box height at
+    zero tilt; every gesture's in the stylized look)."""
     rotation_deg: float
     hand_scale: float
     skin_bgr: tuple[float, float, float]
@@ -687,6 +690,23 @@ def _person(
     return caps, [slab]
 
 
+def _sizing_height(pose_name: str, shape: HandShape, posed: HandGeometry, style: str) -> float:
+    """The height of the hand, in hand-length units, that is drawn ``hand_height_m`` tall.
+
+    ``stylized`` (the cascades' training look): the gesture's own box, so every gesture's box is
+    ``hand_height_m`` tall at the distance (the shipped ``hand_per_box`` were fitted so), which draws
+    a fist 1.7 and a sideways go hand 2 times as large as the open hand. ``realistic``: one hand
+    whatever it shows, as a real one is: the open palm's box is ``hand_height_m`` tall (as in both
+    looks), and any other pose is drawn at the scale of this person's open hand held upright (the
+    palm pose without jitter), so its box is shorter than the palm's (a fist's about 0.6, go's 0.5).
+    """
+    if style == "stylized" or pose_name == "palm":
+        _x0, y0, _x1, y1 = posed.hand_extent()
+    else:
+        _x0, y0, _x1, y1 = build_hand(base_pose("palm", style), shape).hand_extent()
+    return float(y1 - y0)
+
+
 def _hand_subject(
     pose_name: str,
     spec: SceneSpec,
@@ -709,9 +729,8 @@ def _hand_subject(
         forearm_length=0.26 / _HAND_LENGTH_M if with_body else 1.7,
         sleeve_extra=0.05 if with_body else 6.0,
     )
-    _x0, y0, _x1, y1 = geom.hand_extent()
     target = camera.hand_height_px(spec.distance_m, spec.hand_height_m * scale, w, h, spec.diagonal_fov_deg)
-    unit = target / (y1 - y0)
+    unit = target / _sizing_height(pose_name, shape, geom, spec.style)
     geom = geom.transformed(rotation(roll_deg))
     placed = _to_screen(geom, unit, 0.0, 0.0)
     hb = _bounds(placed, hand_only=True)
@@ -719,7 +738,8 @@ def _hand_subject(
     dx, dy = _place(hb, w, h, rng, spec.anchor)
     screen = _to_screen(geom, unit, dx, dy)
     if with_body:
-        # the person behind the hand, scaled like the hand (a go hand drawn larger brings its body closer)
+        # the person behind the hand, scaled like the hand (stylized: a go hand drawn larger brings
+        # its body closer)
         px_m = unit / _HAND_LENGTH_M
         d_app = camera.focal_px(w, h, spec.diagonal_fov_deg) / px_m
         px_body = px_m * d_app / (d_app + 0.25)

@@ -89,17 +89,50 @@ def test_box_is_the_hand_not_the_body_behind_it(gesture: str) -> None:
     assert sw * sh > 2 * scene.box[2] * scene.box[3]
 
 
+# Box height over the camera model's hand height, per gesture, for one hand of the realistic look:
+# the open hand's box is the hand's height; a fist, a little finger and a sideways go are shorter.
+REALISTIC_BOX_PER_HAND = {"palm": 1.0, "v_shape": 1.0, "little_finger": 0.85, "fist": 0.62, "go": 0.52}
+
+
 @pytest.mark.parametrize("distance", [0.35, 0.6, 0.9, 1.5, 2.4])
 def test_hand_height_follows_the_camera_model(distance: float) -> None:
     expected = camera.hand_height_px(distance)
-    for k, gesture in enumerate(GESTURES):
-        spec = SceneSpec(
-            gesture, "well_lit", "clear", distance, seed=100 + k, rotation_deg=0.0, hand_scale=1.0
-        )
-        scene = render_scene(spec)
-        assert scene.box is not None
-        assert scene.box[3] == pytest.approx(expected, rel=0.10), gesture
-        assert scene.truth.hand_height_px == pytest.approx(expected, rel=1e-9)
+    for style in ("stylized", "realistic"):
+        for k, gesture in enumerate(GESTURES):
+            spec = SceneSpec(
+                gesture,
+                "well_lit",
+                "clear",
+                distance,
+                seed=100 + k,
+                rotation_deg=0.0,
+                hand_scale=1.0,
+                style=style,
+            )
+            scene = render_scene(spec)
+            assert scene.box is not None
+            # stylized (the cascades' look): every gesture's box is the hand height; realistic: the
+            # same hand whatever it shows, so the box is the pose's own height of that hand
+            ratio = 1.0 if style == "stylized" else REALISTIC_BOX_PER_HAND[gesture]
+            assert scene.box[3] == pytest.approx(expected * ratio, rel=0.10), (style, gesture)
+            assert scene.truth.hand_height_px == pytest.approx(expected, rel=1e-9)
+
+
+def test_realistic_hands_are_one_size_whatever_they_show() -> None:
+    """A sideways go hand is not drawn larger than the open palm (its box is about half the palm's,
+    as a real hand's is): the landmark backend's distance, which reads the hand's size, is the same
+    for every gesture."""
+    for seed in range(4):
+        boxes = {
+            g: render_scene(
+                SceneSpec(g, "well_lit", "clear", 1.0, seed=seed, rotation_deg=0.0, hand_scale=1.0)
+            ).box
+            for g in ("palm", "go", "fist")
+        }
+        assert all(b is not None for b in boxes.values())
+        palm_h = boxes["palm"][3]  # type: ignore[index]
+        assert 0.42 < boxes["go"][3] / palm_h < 0.62, boxes  # type: ignore[index]
+        assert 0.52 < boxes["fist"][3] / palm_h < 0.72, boxes  # type: ignore[index]
 
 
 def test_hand_size_is_drawn_per_image_but_stays_near_the_model() -> None:
@@ -246,8 +279,8 @@ def test_same_bytes_in_a_fresh_process() -> None:
 # deliberate change to the renderer, update it in the same commit; if it fails on another machine with
 # the same code, something in the pipeline is CPU- or build-dependent and that is a bug.
 GOLDEN = {
-    False: "ac22bb126f7c4614bd9d1bb04a5897cac4d172c7aa69224bf6cfddfb003c3117",
-    True: "70798cbd9fded6765dee89ee0650469c918a24613550295be6fe93708283ed2f",
+    False: "090c00e327e8a1f9fb530f38cad0be5582a553d0155f35994ec2841ddb66badb",
+    True: "8f8c4b6976ca9b9b3d002a1c94ef21f20724d478160cf3c1d563ffdecfa2a738",
 }
 
 
