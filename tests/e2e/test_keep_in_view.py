@@ -1,8 +1,10 @@
 """Keeping the operator in view, end to end: the real daemon and recognizer against the simulator,
 whose camera draws the operator at their bearing and whose drone turns with its yaw.
 
-- (Ten 3 s `go` holds in a row: covered by ``tests/control/test_yaw_closed_loop.py`` on the flight
-  model; the flight on the simulator's video fails with the landmark backend and is open work.)
+- Ten 3 s `go` holds in a row orbit the drone around the operator, who stays near the picture's
+  centre and is recognised to the last hold, then lands on a fist (issue #13; it failed while the
+  renderer drew a go hand twice and a fist 1.7 times the open hand's size: the distance read short,
+  the orbits drifted out, and at the fist's onset the landmark model read a palm 20 deg aside).
 - An operator who steps out of the picture is found again by the search turn; one who then stays
   out is followed by the latched landing.
 - SIGTERM during a search lands.
@@ -11,6 +13,7 @@ whose camera draws the operator at their bearing and whose drone turns with its 
 from __future__ import annotations
 
 import asyncio
+import itertools
 import os
 import signal
 from datetime import datetime
@@ -46,6 +49,40 @@ async def _walk_aside(sim: Simulator, lateral_m: float, seconds: float = 0.4, st
     for i in range(1, steps + 1):
         await _at_scenario_time(sim, t0 + seconds * i / steps)
         sim.drone.model.operator_steps_aside(lateral_m / steps)
+
+
+async def test_ten_go_holds_orbit_with_the_operator_in_view(tmp_path: Path) -> None:
+    holds = [{"at": 8.0 + 4.5 * i, "gesture": "go", "hold": 3.0} for i in range(10)]
+    scenario = {
+        "start_on": "connect",
+        "end": 60,
+        "operator_distance_m": 1.5,
+        "steps": [*TAKEOFF, *holds, {"at": 53.5, "gesture": "fist", "hold": 2.5}],
+    }
+    flight = await fly(tmp_path, scenario, timeout_s=180.0)
+    assert flight.exit_code == 0
+    accepted = flight.accepted()
+    assert accepted[0] == "takeoff" and accepted.count("left") == 10, accepted
+    assert accepted[-1] == "land", accepted
+    # every hold was seen: the go episodes are recognised one per hold, the last one too
+    go_seen = [e for e in flight.events("gesture_recognized") if e["gesture"] == "go"]
+    assert len(go_seen) >= 10 and all(e["bearing_deg"] is not None for e in go_seen)
+    # the drone went round the operator (its heading changed) and the operator stayed near the centre
+    during = [
+        p for p in flight.samples if 8.0 <= _scenario_t(p) <= 53.5 and p["phase"] in ("hovering", "flying")
+    ]
+    assert during
+    worst = max(abs(p["operator_bearing_deg"]) for p in during)
+    assert worst <= 20.0, worst
+    headings = [p["psi_deg"] for p in during]
+    turned = sum(abs((b - a + 180.0) % 360.0 - 180.0) for a, b in itertools.pairwise(headings))
+    assert turned > 60.0, turned
+    distances = [p["operator_distance_m"] for p in during]
+    assert min(distances) > 0.9 and max(distances) < 2.2, (min(distances), max(distances))
+    assert flight.events("orbit_started")
+    track = flight.summary["simulator"]["track"]
+    assert {"heading_deg", "operator_bearing_deg"} <= set(track[-1])
+    assert flight.sim_phases()[-1] == "landed"
 
 
 def _settings(tmp_path: Path) -> Any:
