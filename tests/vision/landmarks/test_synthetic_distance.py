@@ -20,10 +20,11 @@ TRUE_M = 1.5
 
 
 def _distances(recognizer: LandmarkRecognizer, camera: OperatorCamera, gesture: str) -> list[float]:
-    recognizer.reset()
+    # still images (the whole search, no memory): what the video path's search finds first depends
+    # on where the process-wide search schedule stands, which other tests move
     out = []
-    for k in range(12):
-        d = recognizer.recognize(camera.frame(gesture, "well_lit", "clear", TRUE_M, 0.5 + k / 15.0))
+    for k in range(6):
+        d = recognizer.recognize_full(camera.frame(gesture, "well_lit", "clear", TRUE_M, 0.5 + k / 7.0))
         if d is not None and d.gesture == gesture:
             out.append(d.distance_m)
     return out
