@@ -71,6 +71,10 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the console script."""
     words = list(sys.argv[1:] if argv is None else argv)
+    if argv is None:  # the console script: the panic button's first datagram before any import
+        from gesture_daemon.commands.panic import send_early_land
+
+        send_early_land(words)
     parser = build_parser(words)
     args = parser.parse_args(words)
     try:
