@@ -148,6 +148,8 @@ vision:
     track_presence: 0.5
     # Square search tiles while no hand is tracked, as fractions of the frame height (coarse to fine). Default: [0.6, 0.4].
     search_tiles: [0.6, 0.4]
+    # The same for frames of 720 rows or more (the 720p stream: a far operator's hand is a smaller part of the picture). Default: [0.6, 0.4, 0.25].
+    search_tiles_hd: [0.6, 0.4, 0.25]
     # Overlap of neighbouring search tiles. Default: 0.3.
     tile_overlap: 0.3
     # Hands examined per frame (the best gesture wins). Default: 2.

@@ -192,6 +192,10 @@ class LandmarksConfig(_Model):
         default_factory=lambda: [0.6, 0.4],
         description="Square search tiles while no hand is tracked, as fractions of the frame height (coarse to fine).",
     )
+    search_tiles_hd: list[float] = Field(
+        default_factory=lambda: [0.6, 0.4, 0.25],
+        description="The same for frames of 720 rows or more (the 720p stream: a far operator's hand is a smaller part of the picture).",
+    )
     tile_overlap: float = Field(0.3, ge=0.0, le=0.75, description="Overlap of neighbouring search tiles.")
     max_hands: int = Field(2, ge=1, le=4, description="Hands examined per frame (the best gesture wins).")
     min_gesture_score: float = Field(
@@ -242,8 +246,9 @@ class LandmarksConfig(_Model):
     def _ordered(self) -> LandmarksConfig:
         if self.curled_deg <= self.straight_deg:
             raise ValueError("curled_deg must be above straight_deg")
-        if any(not 0.05 <= t <= 1.0 for t in self.search_tiles):
-            raise ValueError("search_tiles: each tile is a fraction of the frame height in [0.05, 1]")
+        for name in ("search_tiles", "search_tiles_hd"):
+            if any(not 0.05 <= t <= 1.0 for t in getattr(self, name)):
+                raise ValueError(f"{name}: each tile is a fraction of the frame height in [0.05, 1]")
         return self
 
 

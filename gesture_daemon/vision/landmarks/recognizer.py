@@ -52,6 +52,9 @@ REACQUIRE_FRAMES = 45
 REACQUIRE_SCALE = 2.0
 """The re-acquire view is this many times the lost hand's region, square (at least a 0.4 tile)."""
 
+HD_ROWS = 720
+"""Frames this tall or taller (the 720p stream) are searched with ``search_tiles_hd``."""
+
 
 def models_folder(config: VisionConfig, base_dir: Path | None = None) -> Path:
     """The configured models folder (relative to ``base_dir``), or the default cache."""
@@ -97,6 +100,7 @@ class LandmarkRecognizer:
         self._lost_steps = 0
         self._schedule: list[View] = []
         self._levels: list[list[View]] = []
+        self._tiles: list[float] = lm.search_tiles
         self._size: tuple[int, int] = (0, 0)
         self.last_hands: list[HandLandmarks] = []
         self.last_view: View | None = None
@@ -120,7 +124,8 @@ class LandmarkRecognizer:
         if (w, h) != self._size:
             self._size = (w, h)
             lm = self.config.landmarks
-            self._levels = search_levels(w, h, lm.search_tiles, lm.tile_overlap)
+            self._tiles = lm.search_tiles_hd if h >= HD_ROWS else lm.search_tiles
+            self._levels = search_levels(w, h, self._tiles, lm.tile_overlap)
             self._schedule = schedule(self._levels)
             self._tracked = self._lost = None
         return cv2.cvtColor(frame, cv2.COLOR_BGR2RGB)
@@ -170,7 +175,7 @@ class LandmarkRecognizer:
         if self._lost is not None and self._lost_steps < REACQUIRE_FRAMES:
             self._lost_steps += 1
             if self._lost_steps % 2 == 1:
-                return reacquire_view(self._lost, width, height, self.config.landmarks.search_tiles)
+                return reacquire_view(self._lost, width, height, self._tiles)
         return self._schedule[SearchCursor.next_index() % len(self._schedule)]
 
     def recognize_full(self, frame: np.ndarray) -> Detection | None:

@@ -147,3 +147,23 @@ def test_720p_frames_are_taken_as_they_are() -> None:
     frame, truth = _drone_frame(photo, 54 * 2, width=1280, height=720)
     d = rec.recognize_full(frame)
     assert d is not None and d.gesture == "v_shape" and _inside(d.box, truth)
+
+
+def test_720p_frames_are_searched_with_the_finer_hd_tiles() -> None:
+    """A far operator's hand is a smaller part of a 720p picture: its search adds a finer level."""
+    rec = LandmarkRecognizer(VisionConfig(backend="landmarks"))
+    lm = rec.config.landmarks
+    assert min(lm.search_tiles_hd) < min(lm.search_tiles)
+
+    def sides(width: int, height: int) -> set[int]:
+        empty = background("clear", width, height, np.random.default_rng(5))
+        n = len(schedule(search_levels(width, height, lm.search_tiles_hd, lm.tile_overlap)))
+        seen = set()
+        for _ in range(n):  # one whole cycle of the longer (720p) schedule
+            assert rec.recognize(empty) is None
+            assert rec.last_view is not None
+            seen.add(rec.last_view[2])
+        return seen
+
+    assert sides(640, 360) == {640, round(0.6 * 360), round(0.4 * 360)}
+    assert sides(1280, 720) == {1280} | {round(t * 720) for t in lm.search_tiles_hd}
