@@ -62,14 +62,17 @@ def footage(hands: Path, n: int) -> list[tuple[np.ndarray, str, int]]:
 
 
 def one_worker(rec: Any, frames: list[tuple[np.ndarray, str, int]]) -> dict[str, Any]:
-    times, right, finds = [], 0, []
+    times, right, finds, tracked = [], 0, [], []
     appeared: int | None = None
     spent = 0.0
     for i, (image, truth, px) in enumerate(frames):
+        was_tracking = bool(getattr(rec, "tracking", False))
         t0 = time.perf_counter()
         d = rec.recognize(image)
         dt = time.perf_counter() - t0
         times.append(dt)
+        if was_tracking:
+            tracked.append(dt)
         got = "none" if d is None else d.gesture
         right += got == truth
         if truth != "none" and (i == 0 or frames[i - 1][1] == "none"):
@@ -81,7 +84,10 @@ def one_worker(rec: Any, frames: list[tuple[np.ndarray, str, int]]) -> dict[str,
                     finds.append((i - appeared + 1, spent))
                 appeared = None
     times.sort()
+    tracked.sort()
     return {
+        "tracking_frames": len(tracked),
+        "tracking_p95_ms": 1000 * tracked[int(0.95 * (len(tracked) - 1))] if tracked else None,
         "fps": len(times) / sum(times),
         "p50_ms": 1000 * times[len(times) // 2],
         "p95_ms": 1000 * times[int(0.95 * (len(times) - 1))],
@@ -93,13 +99,17 @@ def one_worker(rec: Any, frames: list[tuple[np.ndarray, str, int]]) -> dict[str,
 def two_workers(make: Any, frames: list[tuple[np.ndarray, str, int]]) -> dict[str, Any]:
     recs = [make(), make()]
     lat: list[list[float]] = [[], []]
+    tracked: list[list[float]] = [[], []]
     right = [0, 0]
 
     def work(k: int) -> None:
         for image, truth, _px in frames[k::2]:
+            was_tracking = bool(getattr(recs[k], "tracking", False))
             t0 = time.perf_counter()
             d = recs[k].recognize(image)
             lat[k].append(time.perf_counter() - t0)
+            if was_tracking:
+                tracked[k].append(lat[k][-1])
             right[k] += ("none" if d is None else d.gesture) == truth
 
     t0 = time.perf_counter()
@@ -110,7 +120,10 @@ def two_workers(make: Any, frames: list[tuple[np.ndarray, str, int]]) -> dict[st
         t.join()
     wall = time.perf_counter() - t0
     all_lat = sorted(lat[0] + lat[1])
+    all_tracked = sorted(tracked[0] + tracked[1])
     return {
+        "tracking_frames": len(all_tracked),
+        "tracking_p95_ms": 1000 * all_tracked[int(0.95 * (len(all_tracked) - 1))] if all_tracked else None,
         "fps": len(frames) / wall,
         "p50_ms": 1000 * all_lat[len(all_lat) // 2],
         "p95_ms": 1000 * all_lat[int(0.95 * (len(all_lat) - 1))],
@@ -118,20 +131,31 @@ def two_workers(make: Any, frames: list[tuple[np.ndarray, str, int]]) -> dict[st
     }
 
 
+def _ms(value: float | None) -> str:
+    return "-" if value is None else f"{value:.1f}"
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--frames", type=int, default=480)
     ap.add_argument("--hands", default=str(ROOT.parent / "shared" / "data" / "hands-real"))
     ap.add_argument("--backends", default="landmarks,cascades")
+    ap.add_argument(
+        "--tracking-model", choices=("full", "lite"), default=None, help="vision.landmarks.tracking_model"
+    )
     args = ap.parse_args()
     cv2.setNumThreads(1)
     frames = footage(Path(args.hands), args.frames)
     print(
         f"{len(frames)} frames 640x360 of held-out real hands (135/67/45 px), segments of {SEGMENT}, gaps of {GAP}"
     )
-    print(f"{'variant':<30}{'frames/s':>9}{'p50 ms':>8}{'p95 ms':>8}{'accuracy':>10}")
+    print(f"{'variant':<30}{'frames/s':>9}{'p50 ms':>8}{'p95 ms':>8}{'accuracy':>10}{'tracking p95 ms':>17}")
     for backend in args.backends.split(","):
         cfg = VisionConfig(backend=backend)
+        if args.tracking_model is not None:
+            cfg = cfg.model_copy(
+                update={"landmarks": cfg.landmarks.model_copy(update={"tracking_model": args.tracking_model})}
+            )
 
         def make(cfg: VisionConfig = cfg) -> Any:
             return make_recognizer(cfg, ROOT)
@@ -139,6 +163,7 @@ def main() -> None:
         r = one_worker(make(), frames)
         print(
             f"{backend + ', 1 worker':<30}{r['fps']:>9.1f}{r['p50_ms']:>8.1f}{r['p95_ms']:>8.1f}{r['accuracy']:>10.3f}"
+            f"{_ms(r['tracking_p95_ms']):>17}"
         )
         if r["finds45"]:
             n = [f[0] for f in r["finds45"]]
@@ -150,6 +175,7 @@ def main() -> None:
         r2 = two_workers(make, frames)
         print(
             f"{backend + ', 2 workers':<30}{r2['fps']:>9.1f}{r2['p50_ms']:>8.1f}{r2['p95_ms']:>8.1f}{r2['accuracy']:>10.3f}"
+            f"{_ms(r2['tracking_p95_ms']):>17}"
         )
 
 

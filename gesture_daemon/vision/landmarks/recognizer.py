@@ -94,6 +94,11 @@ class LandmarkRecognizer:
         hand_file = model_path(f"hand_landmark_{lm.landmark_model}.tflite", folder)
         self.palms = PalmDetector(TfliteModel(palm_file, lm.threads), lm.palm_score)
         self.hands = LandmarkModel(TfliteModel(hand_file, lm.threads))
+        if lm.tracking_model == lm.landmark_model:
+            self.tracker = self.hands
+        else:
+            track_file = model_path(f"hand_landmark_{lm.tracking_model}.tflite", folder)
+            self.tracker = LandmarkModel(TfliteModel(track_file, lm.threads))
         self.rules = rule_config(config)
         self._tracked: Region | None = None
         self._lost: Region | None = None
@@ -152,7 +157,7 @@ class LandmarkRecognizer:
         rgb = self._prepare(frame)
         hands: list[HandLandmarks] = []
         if self._tracked is not None:
-            hand = self.hands.run(rgb, self._tracked)
+            hand = self.tracker.run(rgb, self._tracked)
             if hand.presence >= self.config.landmarks.track_presence:
                 hands = [hand]
             else:
