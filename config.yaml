@@ -138,8 +138,8 @@ vision:
     palm_model: full
     # Hand landmark model variant for a hand just found (and for still images). Default: full.
     landmark_model: full
-    # Hand landmark model variant while a hand is tracked from frame to frame (lite: half the time, the same answers on held-out footage). Default: lite.
-    tracking_model: lite
+    # Hand landmark model variant while a hand is tracked from frame to frame (lite: half the time per frame, but it loses the simulator's little finger). Default: full.
+    tracking_model: full
     # LiteRT threads per worker. Default: 1.
     threads: 1
     # Minimum palm detector score. Default: 0.5.

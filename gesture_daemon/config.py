@@ -183,8 +183,8 @@ class LandmarksConfig(_Model):
         "full", description="Hand landmark model variant for a hand just found (and for still images)."
     )
     tracking_model: Literal["full", "lite"] = Field(
-        "lite",
-        description="Hand landmark model variant while a hand is tracked from frame to frame (lite: half the time, the same answers on held-out footage).",
+        "full",
+        description="Hand landmark model variant while a hand is tracked from frame to frame (lite: half the time per frame, but it loses the simulator's little finger).",
     )
     threads: int = Field(1, ge=1, le=16, description="LiteRT threads per worker.")
     palm_score: float = Field(0.5, ge=0.05, le=0.99, description="Minimum palm detector score.")

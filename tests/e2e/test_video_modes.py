@@ -39,9 +39,10 @@ async def test_720p_at_15_fps_is_requested_streamed_and_flown(tmp_path: Path) ->
     settings = settings_for(tmp_path, drone={"video_codec": "h264_720p", "video_fps": 15})
     scenario = {
         "start_on": "connect",
-        "end": 12,
+        "end": 16,
         "operator_distance_m": 1.5,
-        "steps": [{"at": 1.0, "gesture": "palm", "hold": 2.5}, {"at": 6.0, "gesture": "fist", "hold": 2.5}],
+        # held until the drone is up: at 15 frames/s the 720p search's 95 views take up to 6 s
+        "steps": [{"at": 1.0, "gesture": "palm", "hold": 7.0}, {"at": 10.0, "gesture": "fist", "hold": 3.0}],
     }
     ShapeSeen.shapes = set()
     seen: dict[str, Any] = {}
