@@ -78,9 +78,8 @@ class Lockstep:
         self._synced = False
         self._suspended = False  # after a timeout: no pausing until the daemon classifies again
         self._beat_pending = False
-        self._wake = (
-            threading.Event()
-        )  # the metronome's wait ends early: a beat ran, or a frame was classified
+        # ends the metronome's wait early: a beat ran, or a frame was classified
+        self._wake = threading.Event()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
         self.frames_gated = 0
