@@ -1,7 +1,7 @@
 """Rehearsal with a real camera source: real palm, then real fist photographs take off and land the drone.
 
-A video is built at test time from photographs of real hands (``../shared/data/hands-real``, the
-HandsDataset): black, then palm photographs, black, then fist photographs, black. It becomes the
+A video is built at test time from photographs of real hands (``tests/data/hands-real``, from the
+HandsDataset, Apache-2.0): black, then palm photographs, black, then fist photographs, black. It becomes the
 simulated drone's front camera (``sim.camera_source``, the path ``--camera`` takes), is sent through
 the simulator's H.264/PaVE stream, and the daemon, with the backend under test, must take off on
 the palms and land on the fists; the simulator's own track must show it.
@@ -30,7 +30,7 @@ from gesture_daemon.sim.camera_source import SharedCamera, fit_frame
 
 from .harness import ROOT, fly, settings_for
 
-HANDS = ROOT.parent / "shared" / "data" / "hands-real"
+HANDS = ROOT / "tests" / "data" / "hands-real"
 FPS = 15
 MIN_BOX_PX = 110
 MAX_BOX_PX = 250
@@ -93,7 +93,6 @@ def _build_video(path: Path, segments: list[tuple[list[Path] | None, float]]) ->
 
 @pytest.mark.parametrize("backend", ["landmarks"])
 async def test_real_palm_then_fist_photographs_take_off_and_land(tmp_path: Path, backend: str) -> None:
-    assert HANDS.is_dir(), f"the real-hands data set is expected at {HANDS}"
     video = tmp_path / "rehearsal.mp4"
     palms, fists = _photos("palm"), _photos("fist")
     length = _build_video(video, [(None, 2.0), (palms, 0), (None, 4.0), (fists, 0), (None, 4.0)])

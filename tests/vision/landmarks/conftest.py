@@ -1,5 +1,5 @@
-"""Shared material for the landmark backend's tests: the fetched models (``make models``) and a few
-hands-real photographs (``../shared/data/hands-real`` beside the checkout, as CI has it)."""
+"""Shared material for the landmark backend's tests: the fetched models (``make models``) and the
+repository's few hands-real photographs (``tests/data/hands-real``, Apache-2.0, see its NOTICE.md)."""
 
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ from gesture_daemon.config import VisionConfig
 from gesture_daemon.vision.landmarks.recognizer import LandmarkRecognizer
 
 ROOT = Path(__file__).resolve().parents[3]
-HANDS_REAL = ROOT.parent / "shared" / "data" / "hands-real"
+HANDS_REAL = ROOT / "tests" / "data" / "hands-real"
 
 
 @dataclass(frozen=True)
@@ -34,7 +34,7 @@ class Photo:
 def photos() -> list[Photo]:
     """Single-hand photographs of the training sessions (never the held-out ones)."""
     csv_path = HANDS_REAL / "annotations.csv"
-    assert csv_path.is_file(), f"{csv_path} is needed (the shared hands-real data set beside the checkout)"
+    assert csv_path.is_file(), f"{csv_path} is part of the repository"
     rows: dict[str, list[dict[str, str]]] = {}
     with csv_path.open(newline="") as f:
         for row in csv.DictReader(f):
@@ -55,9 +55,9 @@ def photos() -> list[Photo]:
     return out
 
 
-def pick(label: str, n: int, every: int = 7) -> list[Photo]:
-    """``n`` photographs of ``label``, spread over the set."""
-    chosen = [p for p in photos() if p.label == label][::every][:n]
+def pick(label: str, n: int) -> list[Photo]:
+    """The first ``n`` photographs of ``label`` (the subset is already spread over the full set)."""
+    chosen = [p for p in photos() if p.label == label][:n]
     assert len(chosen) == n
     return chosen
 

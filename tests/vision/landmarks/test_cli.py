@@ -17,7 +17,7 @@ from .conftest import HANDS_REAL, pick
 
 
 def test_detect_json_and_draw_with_landmarks(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    photos = [pick("palm", 1, every=11)[0], pick("two_fingers", 1, every=11)[0]]
+    photos = [pick("palm", 1)[0], pick("two_fingers", 1)[0]]
     paths = []
     for p in photos:
         paths.append(tmp_path / p.path.name)
