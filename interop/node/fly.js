@@ -168,6 +168,10 @@ function fly() {
   client = arDrone.createClient({
     ip: opts.host,
     port: opts.video, // only getVideoStream()'s TcpVideoStream reads the Client's own options
+    // TcpVideoStream gives up on a connection after 1 s without bytes (its default `timeout`) and
+    // reconnects; the simulator starts a new camera and encoder per connection, which on a loaded
+    // 2-core test machine can take longer than that. A real drone streams at once.
+    timeout: 5000,
     udpControl: new arDrone.UdpControl({ ip: opts.host, port: opts.at, socket: atSocket }),
     udpNavdataStream: new arDrone.UdpNavdataStream({ ip: opts.host, port: opts.navdata }),
   });

@@ -2,6 +2,9 @@
 against the real daemon flying the simulator: the page loads, the video shows frames, the state
 updates, and pressing Land lands the simulated drone (seen in the simulator's own track).
 
+It needs Debian's ``chromium`` and ``chromium-driver`` (``.ci/run`` installs them): without them it is
+skipped, with that reason, outside CI and fails under ``CI=true``.
+
 Set ``CONSOLE_SCREENSHOT=PATH`` to keep a screenshot taken while a gesture is steady
 (``docs/console.png`` is made this way).
 """
@@ -10,7 +13,6 @@ from __future__ import annotations
 
 import asyncio
 import os
-import shutil
 import tempfile
 import time
 from pathlib import Path
@@ -22,14 +24,14 @@ from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
 from selenium.webdriver.support.ui import WebDriverWait
+from system_programs import require
 
 from gesture_daemon.daemon import Daemon
 from gesture_daemon.sim.simulator import Simulator
 
 from .harness import fly, settings_for
 
-CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
-CHROMEDRIVER = shutil.which("chromedriver") or "/usr/bin/chromedriver"
+BROWSER_PACKAGES = "chromium chromium-driver"
 FLAGS = (
     "--headless",
     "--no-sandbox",
@@ -45,13 +47,22 @@ GUARD_S = 120.0
 """Failure guard for every wait in the browser (the machine may be heavily loaded)."""
 
 
+def browser() -> tuple[str, str]:
+    """chromium and chromedriver; skips (outside CI) or fails (CI) when either is missing."""
+    return (
+        require("chromium", BROWSER_PACKAGES, "the console's browser test"),
+        require("chromedriver", BROWSER_PACKAGES, "the console's browser test"),
+    )
+
+
 def make_driver(profile: Path) -> webdriver.Chrome:
+    chromium, chromedriver = browser()
     opts = webdriver.ChromeOptions()
-    opts.binary_location = CHROMIUM
+    opts.binary_location = chromium
     for flag in FLAGS:
         opts.add_argument(flag)
     opts.add_argument(f"--user-data-dir={profile}")
-    return webdriver.Chrome(service=Service(CHROMEDRIVER), options=opts)
+    return webdriver.Chrome(service=Service(chromedriver), options=opts)
 
 
 def text_of(driver: webdriver.Chrome, element_id: str) -> str:
@@ -69,6 +80,7 @@ def video_centre(png: bytes, rect: dict[str, float]) -> np.ndarray:
 
 
 async def test_console_in_a_browser_shows_the_flight_and_lands_it(tmp_path: Path) -> None:
+    browser()  # before anything flies
     # Frames up to 3 s old count here: on a loaded machine the recognizer lags, and this test is
     # about the console, not the recognizer's latency.
     settings = settings_for(

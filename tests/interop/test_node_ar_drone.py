@@ -4,7 +4,8 @@ Owns: installing the pinned client (``npm ci`` in ``interop/node`` when ``node_m
 running ``interop/node/fly.js`` against an in-process ``Simulator`` on free loopback ports, and
 checking the flight from both ends: the client's JSON summary (navdata it decoded, its state
 events, the raw video it recorded) and the simulator's own state log. Must not: speak the protocol
-for the client (every byte comes from node-ar-drone) or skip when node/npm are missing (it fails).
+for the client (every byte comes from node-ar-drone). Without Node.js and npm it is skipped outside
+CI (with the Debian packages to install) and fails under ``CI=true``.
 
 What node-ar-drone does differently from the SDK and the simulator has to accept: AT sequence from
 0, ``AT*REF`` without the base bits (0 = land, 512 = take off), a 1-byte navdata trigger, the CONFIG
@@ -17,12 +18,12 @@ import asyncio
 import contextlib
 import json
 import math
-import shutil
 import subprocess
 from pathlib import Path
 from typing import Any
 
 import pytest
+from system_programs import require
 
 from gesture_daemon.ardrone.pave import FrameType, PaveParser
 from gesture_daemon.config import Settings
@@ -57,12 +58,8 @@ def _installed_version() -> str | None:
 
 def _node() -> str:
     """The node binary, with node-ar-drone installed from package-lock.json if it is not yet."""
-    node, npm = shutil.which("node"), shutil.which("npm")
-    if node is None or npm is None:
-        pytest.fail(
-            "the node-ar-drone interop test needs Node.js and npm on PATH "
-            f"(node: {node}, npm: {npm}); install them (e.g. apt-get install nodejs npm)"
-        )
+    node = require("node", "nodejs npm", "the node-ar-drone interop test")
+    npm = require("npm", "nodejs npm", "the node-ar-drone interop test")
     if _installed_version() != AR_DRONE_VERSION:
         try:
             done = subprocess.run(

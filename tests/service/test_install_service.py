@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from system_programs import require
 
 from gesture_daemon.cli import main
 from gesture_daemon.config import load_settings
@@ -82,8 +83,7 @@ def test_install_then_uninstall_a_real_venv(tmp_path: Path) -> None:
     assert "systemctl daemon-reload" in proc.stdout
     assert "systemctl enable --now gesture-daemon" in proc.stdout
     # With the real executable in place, systemd accepts the installed unit as it is.
-    analyze = shutil.which("systemd-analyze")
-    assert analyze is not None
+    analyze = require("systemd-analyze", "systemd", "checking the installed unit")
     verify = subprocess.run(
         [analyze, "verify", str(layout.unit)], capture_output=True, text=True, cwd=tmp_path
     )

@@ -7,10 +7,11 @@ private mount and pid namespace (what systemd does for the service).
 
 from __future__ import annotations
 
-import shutil
 import subprocess
 import sys
 from pathlib import Path
+
+from system_programs import require
 
 PROBE = Path(__file__).with_name("mdwe_probe.py")
 ROOT = Path(__file__).resolve().parents[2]
@@ -54,8 +55,7 @@ def test_probe_notices_a_library_that_needs_writable_executable_memory() -> None
 
 
 def test_native_stack_runs_with_only_process_entries_in_proc() -> None:
-    unshare = shutil.which("unshare")
-    assert unshare is not None, "unshare (util-linux) is required"
+    unshare = require("unshare", "util-linux", "the /proc subset probe")
     script = (
         "mount -t proc -o subset=pid,hidepid=invisible proc /proc || exit 90; "
         "test -e /proc/cpuinfo && exit 91; "

@@ -4,16 +4,16 @@ from __future__ import annotations
 
 import os
 import re
-import shutil
 import stat
 import subprocess
 from pathlib import Path
+
+from system_programs import require
 
 from gesture_daemon.service_install import UNIT_NAME, make_layout, render_unit
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATE = ROOT / "systemd" / UNIT_NAME
-ANALYZE = shutil.which("systemd-analyze")  # systemd 252 on the ground station and in CI
 
 
 def unit_settings(text: str) -> dict[str, list[str]]:
@@ -41,9 +41,9 @@ def staged_unit(tmp_path: Path) -> Path:
 
 
 def analyze(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
-    assert ANALYZE is not None, "systemd-analyze is required (Debian package: systemd)"
+    program = require("systemd-analyze", "systemd", "checking the unit with systemd")
     env = {**os.environ, "SYSTEMD_LOG_COLOR": "0", "SYSTEMD_PAGER": "cat", "LC_ALL": "C.UTF-8"}
-    return subprocess.run([ANALYZE, *args], capture_output=True, text=True, cwd=cwd, env=env, timeout=120)
+    return subprocess.run([program, *args], capture_output=True, text=True, cwd=cwd, env=env, timeout=120)
 
 
 def test_unit_has_the_service_contract() -> None:
