@@ -315,6 +315,8 @@ logging:
   level: info
   # `auto`: console on a terminal, JSON lines otherwise (journald). Default: auto.
   format: auto
+  # Log lines waiting for the writer thread. When stdout (or the log file) stops taking lines, the flight goes on: past this many, lines are dropped and counted, and one `log_records_dropped` event says how many once the writer catches up. Default: 10000.
+  queue_lines: 10000
 
 # Simulator.
 simulator:

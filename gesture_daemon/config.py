@@ -566,6 +566,16 @@ class LoggingConfig(_Model):
     format: Literal["auto", "json", "console"] = Field(
         "auto", description="`auto`: console on a terminal, JSON lines otherwise (journald)."
     )
+    queue_lines: int = Field(
+        10_000,
+        ge=1,
+        le=1_000_000,
+        description=(
+            "Log lines waiting for the writer thread. When stdout (or the log file) stops taking lines,"
+            " the flight goes on: past this many, lines are dropped and counted, and one"
+            " `log_records_dropped` event says how many once the writer catches up."
+        ),
+    )
 
 
 class SimulatorConfig(_Model):

@@ -8,11 +8,11 @@ import json
 import sys
 import time
 from pathlib import Path
-from typing import Any, TextIO
+from typing import Any, TextIO, cast
 
 from gesture_daemon.config import Settings, load_settings
 from gesture_daemon.errors import UserInputError
-from gesture_daemon.logs import configure_logging
+from gesture_daemon.logs import close_outputs, configure_logging, output_for
 
 
 def _speed(text: str) -> float:
@@ -176,18 +176,24 @@ def run(args: argparse.Namespace) -> int:
         args.log_file.parent.mkdir(parents=True, exist_ok=True)
         log_stream = args.log_file.open("a", encoding="utf-8")
     configure_logging(
-        settings.logging.level, "json" if log_stream else settings.logging.format, stream=log_stream
+        settings.logging.level,
+        "json" if log_stream else settings.logging.format,
+        stream=log_stream,
+        queue_lines=settings.logging.queue_lines,
     )
-    narrate = sys.stdout if args.narrate else None
+    # Narration shares stdout's queued writer with the log: a reader that stops reading loses lines,
+    # never the flight.
+    narrate = cast(TextIO, output_for(sys.stdout, settings.logging.queue_lines)) if args.narrate else None
     try:
         code, summary = asyncio.run(_main(args, settings, narrate))
+        if args.summary_json is not None:
+            args.summary_json.write_text(json.dumps(summary, indent=2) + "\n")
+        if narrate is not None:
+            _print_summary(summary, narrate)
+            if args.log_file is not None:
+                narrate.write(f"structured log   {args.log_file}\n")
     finally:
+        close_outputs()
         if log_stream is not None:
             log_stream.close()
-    if args.narrate:
-        _print_summary(summary, sys.stdout)
-        if args.log_file is not None:
-            sys.stdout.write(f"structured log   {args.log_file}\n")
-    if args.summary_json is not None:
-        args.summary_json.write_text(json.dumps(summary, indent=2) + "\n")
     return code

@@ -83,7 +83,9 @@ def run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario) if args.scenario else None
     ports = SimPorts.parse(args.ports) if args.ports else None
     camera = camera_from_args(args)
-    configure_logging(settings.logging.level, settings.logging.format)  # only once the input is good
+    configure_logging(
+        settings.logging.level, settings.logging.format, queue_lines=settings.logging.queue_lines
+    )  # only once the input is good
     try:
         return asyncio.run(_main(settings, scenario, ports, args.exit_at_end, camera))
     finally:
