@@ -107,12 +107,18 @@ class RunSummary:
     def as_dict(self, daemon: Daemon) -> dict[str, Any]:
         """A JSON-able summary with the pipeline's counters and latencies."""
         lat = sorted(daemon.pool.stats.latencies_s) if daemon.pool else []
+        work = sorted(daemon.pool.stats.process_s) if daemon.pool else []
         jitter = daemon.command_loop.period_stats()
+        tick_work = daemon.command_loop.work_stats()
+        simulated = daemon.simulator is not None and daemon.simulator.lockstep is not None
 
-        def pct(q: float) -> float | None:
-            if not lat:
+        def pct(q: float, values: list[float] = lat) -> float | None:
+            if not values:
                 return None
-            return round(1000 * lat[min(len(lat) - 1, int(q * len(lat)))], 1)
+            return round(1000 * values[min(len(values) - 1, int(q * len(values)))], 1)
+
+        def ms(value: float, count: int) -> float | None:
+            return round(1000 * value, 2) if count else None
 
         return {
             "exit_code": self.exit_code,
@@ -131,11 +137,17 @@ class RunSummary:
                 "dropped_backlog": daemon.pave_dropped,
                 "decode_errors": daemon.decoder.errors,
             },
+            # "simulated": lockstep, where the periods and latencies are on the simulator's clock
+            # (which stands while a frame is classified); "processing_ms" and "tick_work" are real.
+            "clock": "simulated" if simulated else "real",
             "latency_ms": {"p50": pct(0.50), "p95": pct(0.95), "p99": pct(0.99)},
+            "processing_ms": {"p50": pct(0.50, work), "p95": pct(0.95, work), "p99": pct(0.99, work)},
             "command_loop": {
                 "ticks": daemon.command_loop.ticks,
-                "period_p50_ms": round(1000 * jitter.p50_s, 2) if jitter.count else None,
-                "period_p99_ms": round(1000 * jitter.p99_s, 2) if jitter.count else None,
+                "period_p50_ms": ms(jitter.p50_s, jitter.count),
+                "period_p99_ms": ms(jitter.p99_s, jitter.count),
+                "tick_work_p50_ms": ms(tick_work.p50_s, tick_work.count),
+                "tick_work_p99_ms": ms(tick_work.p99_s, tick_work.count),
             },
             "pictures": self.pictures,
         }

@@ -106,10 +106,26 @@ def _print_summary(summary: dict[str, Any], out: TextIO) -> None:
         f"{frames['classified']} classified, {frames['dropped_queue']} dropped (queue), "
         f"{frames['dropped_stale']} too old, {frames['decode_errors']} decode errors\n"
     )
-    out.write(f"latency          frame to decision p50 {lat['p50']} ms, p95 {lat['p95']} ms\n")
+    work = summary["processing_ms"]
     out.write(
-        f"command loop     {loop['ticks']} ticks, period p50 {loop['period_p50_ms']} ms, p99 {loop['period_p99_ms']} ms\n"
+        f"recognizer       p50 {work['p50']} ms, p95 {work['p95']} ms, p99 {work['p99']} ms per frame"
+        " (real processing time)\n"
     )
+    if summary["clock"] == "simulated":
+        out.write(
+            "                 lockstep: simulated time stands while a frame is classified, so the daemon's"
+            " own latencies and periods are not real time; run without --lockstep to measure them\n"
+        )
+        out.write(
+            f"command loop     {loop['ticks']} ticks, work per tick p50 {loop['tick_work_p50_ms']} ms,"
+            f" p99 {loop['tick_work_p99_ms']} ms (real)\n"
+        )
+    else:
+        out.write(f"latency          frame to decision p50 {lat['p50']} ms, p95 {lat['p95']} ms\n")
+        out.write(
+            f"command loop     {loop['ticks']} ticks, period p50 {loop['period_p50_ms']} ms,"
+            f" p99 {loop['period_p99_ms']} ms; work per tick p99 {loop['tick_work_p99_ms']} ms\n"
+        )
     out.write(f"pictures         {', '.join(summary['pictures']) or 'none'}\n")
     out.flush()
 

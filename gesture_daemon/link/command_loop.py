@@ -109,6 +109,7 @@ class CommandLoop:
         self._clock = clock
         self._sleep = sleep if sleep is not None else self._wait_stop
         self._periods: deque[float] = deque(maxlen=max(2, jitter_window))
+        self._work_s: deque[float] = deque(maxlen=max(2, jitter_window))  # real time, whatever the clock
         self._local = (local_host, local_port) if local_host is not None else None
         self._transport: asyncio.DatagramTransport | None = None
         self._target: tuple[str, int] = (host, port)
@@ -199,7 +200,9 @@ class CommandLoop:
         k = 0
         try:
             while not self._stop.is_set():
+                began = time.perf_counter()
                 self.tick(self._clock())
+                self._work_s.append(time.perf_counter() - began)
                 k += 1
                 now = self._clock()
                 due = start + k * self.period_s
@@ -230,6 +233,18 @@ class CommandLoop:
         with contextlib.suppress(TimeoutError):
             async with asyncio.timeout(delay):
                 await self._stop.wait()
+
+    def work_stats(self) -> PeriodStats:
+        """p50, p99 and max of the real (wall-clock) time one tick took to produce, encode and send,
+        over the same window: honest in lockstep too, where the periods are simulated time."""
+        values = sorted(self._work_s)
+        return PeriodStats(
+            count=len(values),
+            nominal_s=self.period_s,
+            p50_s=_percentile(values, 0.50),
+            p99_s=_percentile(values, 0.99),
+            max_s=values[-1] if values else math.nan,
+        )
 
     def period_stats(self) -> PeriodStats:
         """p50, p99 and max of the measured tick periods (NaN before two ticks)."""

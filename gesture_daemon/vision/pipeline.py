@@ -165,6 +165,9 @@ class PoolStats:
     stale_dropped: int = 0
     errors: int = 0
     latencies_s: collections.deque[float] = field(default_factory=lambda: collections.deque(maxlen=2048))
+    """Frame arrival to result, on the pool's clock (simulated time in lockstep)."""
+    process_s: collections.deque[float] = field(default_factory=lambda: collections.deque(maxlen=2048))
+    """Real (wall-clock) time the recognizer took per frame, whatever the pool's clock."""
 
 
 class ClassifierPool:
@@ -257,6 +260,7 @@ class ClassifierPool:
                 result = Classified(frame.frame_number, frame.arrival_s, started, finished, detection)
                 self.stats.classified += 1
                 self.stats.latencies_s.append(self._clock() - frame.arrival_s)  # arrival is on our clock
+                self.stats.process_s.append(finished - started)  # the worker's own monotonic clock
                 ready = self._reorder.finished(result)
             finally:
                 self._busy.pop(index, None)

@@ -123,3 +123,8 @@ def test_make_run_demo_flight(tmp_path: Path, backend: str) -> None:
 
     assert summary["frames"]["classified"] > 100
     assert summary["latency_ms"]["p95"] is not None
+    # Lockstep: the summary says its clock is simulated and gives the recognizer's real time per frame
+    # (a recognizer takes milliseconds, never the 0.0 ms simulated time shows).
+    assert summary["clock"] == "simulated"
+    assert summary["processing_ms"]["p50"] > 0.5 and summary["command_loop"]["tick_work_p99_ms"] > 0
+    assert "(real processing time)" in proc.stdout and "frame to decision" not in proc.stdout
