@@ -146,6 +146,8 @@ vision:
     palm_score: 0.5
     # Minimum hand presence for a newly found hand (landmark model). Default: 0.8.
     presence: 0.8
+    # Drop a newly found hand that sits on a frontal face (OpenCV's stock face cascade, run only around a new find): a small face on its neck reads as an open hand. Default: true.
+    face_veto: true
     # Minimum hand presence to keep tracking a hand into the next frame. Default: 0.5.
     track_presence: 0.5
     # Square search tiles while no hand is tracked, as fractions of the frame height (coarse to fine). Default: [0.6, 0.4].

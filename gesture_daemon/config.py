@@ -191,6 +191,13 @@ class LandmarksConfig(_Model):
     presence: float = Field(
         0.8, ge=0.0, le=1.0, description="Minimum hand presence for a newly found hand (landmark model)."
     )
+    face_veto: bool = Field(
+        True,
+        description=(
+            "Drop a newly found hand that sits on a frontal face (OpenCV's stock face cascade, run only"
+            " around a new find): a small face on its neck reads as an open hand."
+        ),
+    )
     track_presence: float = Field(
         0.5, ge=0.0, le=1.0, description="Minimum hand presence to keep tracking a hand into the next frame."
     )

@@ -43,7 +43,7 @@ from gesture_daemon.config import (
 )
 from gesture_daemon.sim.faults import Fault
 
-ScenarioGesture = Literal["palm", "fist", "go", "v_shape", "little_finger", "none", "other"]
+ScenarioGesture = Literal["palm", "fist", "go", "v_shape", "little_finger", "none", "absent", "other"]
 Lighting = Literal["dim", "well"]
 Background = Literal["clear", "cluttered"]
 StartOn = Literal["start", "connect", "takeoff"]
@@ -59,7 +59,13 @@ class Step(_Model):
     """One moment of the operator's timeline."""
 
     at: float = Field(ge=0.0, description="When, in seconds after the scenario start.")
-    gesture: ScenarioGesture = Field("none", description="What the operator's hand shows.")
+    gesture: ScenarioGesture = Field(
+        "none",
+        description=(
+            "What the operator's hand shows: a gesture, `none` (standing with the hands down), `other`"
+            " (a hand pose that is none of the five) or `absent` (nobody in the picture)."
+        ),
+    )
     hold: float | None = Field(None, gt=0.0, description="Show it this long, then no gesture (s).")
     lighting: Lighting | None = Field(None, description="Change the lighting from here on.")
     background: Background | None = Field(None, description="Change the background from here on.")

@@ -212,7 +212,7 @@ class VideoServer:
                 on_grid = frame_number % GOP == 0 if last_gop is None else gop_index != last_gop
                 last_gop = gop_index
                 view = self._view()
-                gesture = view.gesture if abs(view.bearing_deg) < BEHIND_DEG else "none"
+                gesture = view.gesture if abs(view.bearing_deg) < BEHIND_DEG else "absent"
                 t_s = now - self._boot_s()
                 if gate is not None:
                     gate.frame_begin()

@@ -24,6 +24,7 @@ from gesture_daemon.logs import get_logger
 from gesture_daemon.synth.camera import focal_px
 from gesture_daemon.synth.render import (
     OTHER_POSES,
+    STANDING,
     SceneSpec,
     SceneSpecError,
     compose_scene,
@@ -37,6 +38,12 @@ BUCKET_RATIO = 1.5
 MIN_DISTANCE_M = 0.2
 MAX_DISTANCE_M = 8.0
 NOISE_BANK = 8
+STANDING_VARIANTS = 3
+STANDING_VARIANT_S = 20.0
+"""Between gestures the operator stands with their hands down in one of ``STANDING_VARIANTS`` ways
+(at their sides, one or both in front of them), changing every ``STANDING_VARIANT_S`` seconds."""
+ABSENT = "absent"
+"""No operator at all: an empty picture (they walked off, or stand behind the camera)."""
 MAX_BEARING_DEG = 80.0
 """Bearings are clamped to this for the offset (far outside the picture either way)."""
 PAD_FRACTION = 0.3
@@ -72,8 +79,8 @@ class OperatorCamera:
     """Frames of an operator showing a gesture, for the simulator's video stream.
 
     ``frame(gesture, lighting, background, distance_m, t_s)`` returns BGR uint8 (height, width, 3).
-    ``gesture`` is one of ``config.GESTURES``, ``"none"`` (or None), ``"other"`` or an
-    ``OTHER_POSES`` name. The first frame of a new gesture/lighting/background/distance bucket
+    ``gesture`` is one of ``config.GESTURES``, ``"none"`` (or None: the operator stands with their
+    hands down), ``"absent"`` (nobody in the picture), ``"other"`` or an ``OTHER_POSES`` name. The first frame of a new gesture/lighting/background/distance bucket
     renders a sprite (0.1-0.3 s); later frames only rescale and paste it (about 1-5 ms). Buckets are
     50 % apart, so a drone flying from 0.5 m to 3 m crosses about five; :meth:`warm` renders them ahead.
     """
@@ -98,7 +105,7 @@ class OperatorCamera:
         self.body = body
         self.style = style  # synth.hand.STYLES
         self._backdrops: dict[tuple[str, str], _Backdrop] = {}
-        self._sprites: OrderedDict[tuple[str, str, str, int], _Sprite | None] = OrderedDict()
+        self._sprites: OrderedDict[tuple[str, str, str, int, int], _Sprite | None] = OrderedDict()
 
     # -- caches ------------------------------------------------------------------------------
 
@@ -130,16 +137,20 @@ class OperatorCamera:
         return round(math.log(distance_m) / math.log(BUCKET_RATIO))
 
     def _scene_gesture(self, gesture: str | None) -> tuple[str, str | None]:
-        if gesture is None or gesture == "none":
+        if gesture == ABSENT:
             return "none", None
+        if gesture is None or gesture == "none":
+            return "other", STANDING
         if gesture in GESTURES or gesture == "other":
             return gesture, None
         if gesture in OTHER_POSES:
             return "other", gesture
         raise SceneSpecError(f"unknown gesture {gesture!r}")
 
-    def _sprite(self, gesture: str, lighting: str, background: str, bucket: int) -> _Sprite | None:
-        key = (gesture, lighting, background, bucket)
+    def _sprite(
+        self, gesture: str, lighting: str, background: str, bucket: int, variant: int = 0
+    ) -> _Sprite | None:
+        key = (gesture, lighting, background, bucket, variant)
         if key in self._sprites:
             self._sprites.move_to_end(key)
             return self._sprites[key]
@@ -152,7 +163,7 @@ class OperatorCamera:
                 lighting,
                 background,
                 d,
-                seed=self.seed,
+                seed=self.seed + 7919 * variant,
                 size=(self.width, self.height),
                 other=other if other is not None else ("relaxed" if scene_gesture == "other" else None),
                 rotation_deg=0.0,
@@ -251,9 +262,12 @@ class OperatorCamera:
         img = bd.image.copy()
         box: tuple[int, int, int, int] | None = None
         d = self._clamp(distance_m)
-        if g != "none":
+        if g != ABSENT:
             bucket = self._bucket(d)
-            sprite = self._sprite(g, lighting, background, bucket)
+            variant = 0
+            if g == "none" and math.isfinite(t_s):
+                variant = math.floor(t_s / STANDING_VARIANT_S) % STANDING_VARIANTS
+            sprite = self._sprite(g, lighting, background, bucket, variant)
             if sprite is not None:
                 box = self._paste(img, sprite, BUCKET_RATIO**bucket / d, t_s, self._offset_px(bearing_deg))
         k = math.floor(t_s * 30.0) % NOISE_BANK if math.isfinite(t_s) else 0

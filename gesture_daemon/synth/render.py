@@ -56,6 +56,9 @@ from gesture_daemon.synth.scene import (
 DISTRACTORS: tuple[str, ...] = ("face", "skin_object", "arm")
 OTHER_POSES: tuple[str, ...] = OTHER_HAND_POSES + DISTRACTORS
 """Everything ``gesture="other"`` may draw: hard-negative hand poses, then non-hand distractors."""
+STANDING = "standing"
+"""``other="standing"``: the operator with their hands down (at their sides or held in front of the
+body), what the drone sees between gestures. Never drawn at random, so datasets are unchanged."""
 SCENE_GESTURES: tuple[str, ...] = (*GESTURES, "other", "none")
 NEAR_RANGE_M: tuple[float, float] = (0.3, camera.THREE_FEET_M)
 FAR_RANGE_M: tuple[float, float] = (camera.THREE_FEET_M, 2.5)
@@ -114,9 +117,9 @@ class SceneSpec:
             raise SceneSpecError(
                 f"unknown background {self.background!r}; expected one of {', '.join(BACKGROUNDS)}"
             )
-        if self.other is not None and self.other not in OTHER_POSES:
+        if self.other is not None and self.other not in (*OTHER_POSES, STANDING):
             raise SceneSpecError(
-                f"unknown other pose {self.other!r}; expected one of {', '.join(OTHER_POSES)}"
+                f"unknown other pose {self.other!r}; expected one of {', '.join((*OTHER_POSES, STANDING))}"
             )
         w, h = self.size
         if not (32 <= w <= 4096 and 32 <= h <= 4096) or w % 2 or h % 2:
@@ -767,6 +770,40 @@ def _face_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -
     return _Subject(HandGeometry(caps, slabs), px_m, palette, rng)
 
 
+def _standing_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -> _Subject:
+    """The operator standing with their hands down: at their sides, or one or both held in front of
+    the body, with the arms a little apart or close (drawn from ``rng``). The head goes where
+    ``spec.anchor`` says, about where it is when a gesture is raised."""
+    w, h = spec.size
+    px_m = camera.focal_px(w, h, spec.diagonal_fov_deg) / spec.distance_m
+    head_b = (-0.09 * px_m, -0.14 * px_m, 0.09 * px_m, 0.12 * px_m)
+    hx, hy = _place(head_b, w, h, rng, spec.anchor)
+    caps, slabs = _person((hx, hy), px_m, 0.0, palette, rng, arms_down=False)
+
+    def p(x: float, y: float, z: float) -> np.ndarray:
+        return np.array([hx + x * px_m, hy + y * px_m, z * px_m])
+
+    front = {-1.0: bool(rng.uniform() < 0.35), 1.0: bool(rng.uniform() < 0.35)}
+    for side in (-1.0, 1.0):
+        shoulder = p(side * 0.2, 0.24, -0.06)
+        if front[side]:
+            # forearm across the belly: elbow at the waist, hand near the middle of the body
+            elbow = p(side * float(rng.uniform(0.22, 0.26)), float(rng.uniform(0.52, 0.58)), -0.02)
+            wrist = p(side * float(rng.uniform(0.02, 0.1)), float(rng.uniform(0.66, 0.76)), 0.08)
+            tip = wrist + np.array([-side * 0.1, 0.04, 0.0]) * px_m
+        else:
+            elbow = p(side * float(rng.uniform(0.23, 0.27)), 0.52, -0.06)
+            wrist = p(side * float(rng.uniform(0.24, 0.3)), float(rng.uniform(0.78, 0.82)), -0.05)
+            tip = wrist + np.array([side * 0.01, 0.17, 0.0]) * px_m
+        for a, b, ra, rb in ((shoulder, elbow, 0.055, 0.05), (elbow, wrist, 0.048, 0.04)):
+            caps.append(Capsule(a, b, ra * px_m, rb * px_m, hand=False, material="sleeve"))
+        # the relaxed hand, seen from the side or the back: a tapered skin shape, fingers together
+        caps.append(
+            Capsule(wrist, tip, 0.034 * px_m, 0.026 * px_m, hand=False, dorsal=np.array([0.0, 0.0, 1.0]))
+        )
+    return _Subject(HandGeometry(caps, slabs), px_m, palette, rng)
+
+
 def _object_subject(spec: SceneSpec, rng: np.random.Generator, palette: Palette) -> _Subject:
     w, h = spec.size
     f = camera.focal_px(w, h, spec.diagonal_fov_deg)
@@ -1033,6 +1070,8 @@ def compose_scene(spec: SceneSpec) -> Composition:
     if pose_name is not None:
         if pose_name == "face":
             subject = _face_subject(spec, rng_pose, palette)
+        elif pose_name == STANDING:
+            subject = _standing_subject(spec, rng_pose, palette)
         elif pose_name == "skin_object":
             subject = _object_subject(spec, rng_pose, palette)
         elif pose_name == "arm":

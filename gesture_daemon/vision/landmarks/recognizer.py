@@ -14,7 +14,8 @@ Theory of operation
 - Search: one view of the search schedule per frame (``search``), the palm detector on it, the
   landmark model on the best ``max_hands`` palms (regions from ``region_from_palm``), then once more
   on the region from those landmarks (the refinement MediaPipe's graph gets from the next frame).
-  A hand counts when its presence reaches ``presence``.
+  A hand counts when its presence reaches ``presence`` and it is not a face (``face_veto``: a small
+  face on its neck reads as an open hand to both models).
 - Re-acquiring: an operator drops the hand between gestures and raises it where it was, so for
   ``REACQUIRE_FRAMES`` search steps after a hand is lost every other step looks at a square view
   around the lost hand's region instead of the next view of the schedule.
@@ -35,6 +36,7 @@ import numpy as np
 from gesture_daemon.config import VisionConfig
 from gesture_daemon.vision.detection import Detection, bearing_deg
 from gesture_daemon.vision.distance import focal_for_frame
+from gesture_daemon.vision.landmarks.face_veto import FaceVeto
 from gesture_daemon.vision.landmarks.gestures import RuleConfig, distance_from_landmarks_m, read_hand
 from gesture_daemon.vision.landmarks.hand import HandLandmarks, LandmarkModel
 from gesture_daemon.vision.landmarks.models import default_models_dir, model_path
@@ -100,6 +102,7 @@ class LandmarkRecognizer:
             track_file = model_path(f"hand_landmark_{lm.tracking_model}.tflite", folder)
             self.tracker = LandmarkModel(TfliteModel(track_file, lm.threads))
         self.rules = rule_config(config)
+        self.faces = FaceVeto() if lm.face_veto else None
         self._tracked: Region | None = None
         self._lost: Region | None = None
         self._lost_steps = 0
@@ -145,7 +148,10 @@ class LandmarkRecognizer:
             if first.presence < self.config.landmarks.presence:
                 continue
             refined = self.hands.run(rgb, region_from_landmarks(first.points))
-            out.append(refined if refined.presence >= first.presence else first)
+            hand = refined if refined.presence >= first.presence else first
+            if self.faces is not None and self.faces.vetoes(_gray(rgb), _box(hand.points)):
+                continue
+            out.append(hand)
         return _distinct(out)
 
     def _search(self, rgb: np.ndarray, views: list[View]) -> list[HandLandmarks]:
@@ -240,6 +246,15 @@ class LandmarkRecognizer:
             presence=round(hand.presence, 4),
             backend="landmarks",
         )
+
+
+def _gray(rgb: np.ndarray) -> np.ndarray:
+    return np.asarray(cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY))
+
+
+def _box(points: np.ndarray) -> tuple[float, float, float, float]:
+    x0, y0 = float(points[:, 0].min()), float(points[:, 1].min())
+    return x0, y0, float(points[:, 0].max()) - x0, float(points[:, 1].max()) - y0
 
 
 def reacquire_view(lost: Region, width: int, height: int, tiles: list[float]) -> View:
