@@ -15,7 +15,7 @@ neither pydantic nor YAML (a test keeps ``LinkParams()`` equal to ``config.Drone
 
 What each command sends per tick (besides the navdata link's CONFIG / CTRL / COMWDG)::
 
-    status          nothing else (prints navdata as JSON lines)
+    status          nothing else (one readable line a second; --json: every packet as a JSON line)
     takeoff         REF take-off + PCMD hover, once navdata shows no emergency and the drone landed
     land            REF land + PCMD hover from the first tick
     hover           REF take-off + PCMD hover (flag 0), only if navdata shows the drone flying
@@ -293,8 +293,61 @@ def _unreachable(drone: LinkParams, timeout_s: float) -> Outcome:
     )
 
 
+STATUS_FLAGS: tuple[tuple[StateFlag, str], ...] = (
+    (StateFlag.EMERGENCY, "EMERGENCY"),
+    (StateFlag.VBAT_LOW, "battery low"),
+    (StateFlag.COM_LOST, "com lost"),
+    (StateFlag.COM_WATCHDOG, "watchdog"),
+)
+"""State bits a person must see in ``ctl status`` (shown only when set)."""
+
+STATUS_EVERY_S = 1.0
+
+
+def status_line(nav: Navdata, packets_per_s: float | None) -> str:
+    """One readable line: phase, battery, altitude, speeds, link, and any alarm bits."""
+    parts = [time.strftime("%H:%M:%S")]
+    d = nav.demo
+    if d is None:
+        parts.append("no demo navdata yet")
+    else:
+        parts += [
+            f"{CONTROL_STATE_TEXT.get(d.ctrl_state, f'state {d.ctrl_state}'):<9}",
+            f"battery {d.battery_pct:3d} %",
+            f"altitude {d.altitude_mm / 1000:4.2f} m",
+            f"speed x {d.vx_mm_s / 1000:+.2f} y {d.vy_mm_s / 1000:+.2f} z {d.vz_mm_s / 1000:+.2f} m/s",
+        ]
+    link = []
+    if packets_per_s is not None:
+        link.append(f"{packets_per_s:.0f} navdata/s")
+    if nav.wifi is not None:
+        link.append(f"wifi {nav.wifi.link_quality}")
+    if link:
+        parts.append("link " + ", ".join(link))
+    alarms = [text for flag, text in STATUS_FLAGS if nav.flag(flag)]
+    if alarms:
+        parts.append("! " + ", ".join(alarms))
+    return "  ".join(parts)
+
+
+CONTROL_STATE_TEXT: dict[int, str] = {
+    int(ControlState.DEFAULT): "unknown",
+    int(ControlState.INIT): "starting",
+    int(ControlState.LANDED): "landed",
+    int(ControlState.FLYING): "flying",
+    int(ControlState.HOVERING): "hovering",
+    int(ControlState.TEST): "test",
+    int(ControlState.TRANS_TAKEOFF): "take-off",
+    int(ControlState.TRANS_GOTOFIX): "goto-fix",
+    int(ControlState.TRANS_LANDING): "landing",
+    int(ControlState.TRANS_LOOPING): "looping",
+}
+
+
 async def _cmd_status(r: Remote, args: argparse.Namespace, deadline: float) -> Outcome:
     printed = 0
+    received: deque[float] = deque(maxlen=256)  # arrival times, for the navdata rate
+    next_line_s = 0.0
     while args.count is None or printed < args.count:
         # the first packet must come before the deadline; later, with --count, a silence as long
         # as the timeout ends the wait (without --count we wait for the drone until interrupted)
@@ -308,7 +361,20 @@ async def _cmd_status(r: Remote, args: argparse.Namespace, deadline: float) -> O
             if printed == 0:
                 return _unreachable(r.drone, args.timeout)
             return Outcome(EXIT_NOT_CONFIRMED, f"navdata stopped after {printed} packets")
-        print(json.dumps(navdata_json(nav), allow_nan=False), flush=True)
+        now = time.monotonic()
+        received.append(now)
+        if args.json:
+            print(json.dumps(navdata_json(nav), allow_nan=False), flush=True)
+            printed += 1
+            continue
+        if now < next_line_s:
+            continue  # the latest packet of each second is the one shown
+        if nav.demo is None and now - received[0] < STATUS_EVERY_S:
+            continue  # the bootstrap packets before demo navdata: give demo mode a second
+        next_line_s = now + STATUS_EVERY_S
+        recent = [t for t in received if t > now - STATUS_EVERY_S]
+        rate = len(recent) / STATUS_EVERY_S if printed else None
+        print(status_line(nav, rate), flush=True)
         printed += 1
     return Outcome(EXIT_OK, "")
 
@@ -562,8 +628,11 @@ def register(sub: Any) -> None:
     )
     cmds = p.add_subparsers(dest="ctl_command", metavar="COMMAND", parser_class=type(p))
     cmds.required = True
-    s = cmds.add_parser("status", parents=[common], help="print navdata as JSON lines")
-    s.add_argument("--count", type=int, metavar="N", help="stop after N packets")
+    s = cmds.add_parser(
+        "status", parents=[common], help="one readable line a second (phase, battery, altitude, speeds, link)"
+    )
+    s.add_argument("--count", type=int, metavar="N", help="stop after N lines")
+    s.add_argument("--json", action="store_true", help="every navdata packet as a JSON line, for machines")
     cmds.add_parser("takeoff", parents=[common], help="take off and wait until airborne")
     cmds.add_parser("land", parents=[common], help="land (works without navdata; the panic button)")
     cmds.add_parser("hover", parents=[common], help="stop moving and hold position")

@@ -181,9 +181,22 @@ async def test_led_by_name_sends_led_and_the_config(capsys: pytest.CaptureFixtur
     assert "blinkGreen" in capsys.readouterr().out
 
 
+async def test_status_prints_one_readable_line_a_second(capsys: pytest.CaptureFixture[str]) -> None:
+    async with FakeDrone() as drone:
+        assert await ctl(drone, "status", "--count", "2") == 0
+        assert not drone.model.refs
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 2
+    assert all(not line.startswith("{") for line in lines)
+    for line in lines:
+        assert "landed" in line and "battery" in line and "altitude" in line and "m/s" in line
+    # the second line has a second of packets behind it: the link's navdata rate
+    assert "navdata/s" in lines[1] and "navdata/s" not in lines[0]
+
+
 async def test_status_prints_json_lines(capsys: pytest.CaptureFixture[str]) -> None:
     async with FakeDrone() as drone:
-        assert await ctl(drone, "status", "--count", "3") == 0
+        assert await ctl(drone, "status", "--json", "--count", "3") == 0
         assert not drone.model.refs  # status never flies anything
     lines = capsys.readouterr().out.splitlines()
     assert len(lines) == 3
