@@ -28,6 +28,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "detect",
     "evaluate",
     "replay",
+    "review",
     "install_service",
     "fetch_models",
 )

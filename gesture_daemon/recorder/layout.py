@@ -11,8 +11,9 @@ A flight folder (named by its start time in UTC, ``20261217T212132Z``) holds:
 - ``frames.csv``: one row per video frame in the MP4: ``pts_ms,arrival_s,frame_number,keyframe,bytes``;
 - ``navdata.bin``: every navdata packet as received: the magic ``GDNAV001``, then per packet a
   little-endian ``float64`` arrival time and ``uint32`` length, then the packet's bytes;
-- ``events.jsonl``: the daemon's structured events (``"kind": "event"``) and its decisions when they
-  change (``"kind": "decision"``), one JSON object per line, each with ``t_s``;
+- ``events.jsonl``: the daemon's structured events (``"kind": "event"``), its decisions when they
+  change (``"kind": "decision"``) and every recognizer result (``"kind": "classified"``), one JSON
+  object per line, each with ``t_s``;
 - ``flight.json``: a summary: start time, clock, counters, sizes, why recording stopped.
 
 Times (``arrival_s``, ``t_s``) are the daemon's monotonic clock; ``flight.json`` maps it to UTC.

@@ -7,10 +7,11 @@ write files on the event loop (the writer thread does), decide anything, or stop
 failure stops only the recording, with one warning (``record_stopped``).
 
 Recorded kinds: ``pave`` (the H.264 as received; after a dropped frame, nothing until the next
-IDR), ``navdata_raw`` (every packet's bytes), ``event`` (every pilot event) and ``decision`` (a
+IDR), ``navdata_raw`` (every packet's bytes), ``event`` (every pilot event), ``decision`` (a
 tick's decision when what it asks of the drone changes: phase, failsafe, REF bits, motion, gesture,
-command). The subscription lives from ``run`` until ``close``, so the landing after a stop request
-(which happens after the daemon's product tasks have ended) is recorded too.
+command) and ``classified`` (every recognizer result: gesture, score, distance, bearing, latency).
+The subscription lives from ``run`` until ``close``, so the landing after a stop request (which
+happens after the daemon's product tasks have ended) is recorded too.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ from gesture_daemon.recorder.retention import prune
 from gesture_daemon.recorder.writer import EventItem, FlightWriter, NavdataItem, VideoItem, WriterThread
 from gesture_daemon.telemetry import Item, Subscription, Telemetry
 
-KINDS = ("pave", "navdata_raw", "event", "decision")
+KINDS = ("pave", "navdata_raw", "event", "decision", "classified")
 CLOSE_WAIT_S = 10.0
 """How long ``close`` waits for the writer thread to finish the files."""
 
@@ -74,6 +75,21 @@ def decision_record(decision: Any) -> dict[str, Any]:
         "active_command": None if decision.active_command is None else str(decision.active_command),
         "last_command": None if decision.last_command is None else str(decision.last_command),
         "shutting_down": decision.shutting_down,
+    }
+
+
+def classified_record(result: Any, t_s: float) -> dict[str, Any]:
+    """A recognizer result (``vision.pipeline.Classified``) published at ``t_s`` as JSON data: what
+    was seen, and ``latency_s``, the frame's age when the pilot got the result (the daemon's clock)."""
+    det = result.detection
+    return {
+        "frame_number": result.frame_number,
+        "arrival_s": round(float(result.arrival_s), 6),
+        "latency_s": round(t_s - float(result.arrival_s), 4),
+        "gesture": None if det is None else det.gesture,
+        "score": None if det is None else round(float(det.score), 3),
+        "distance_m": None if det is None else round(float(det.distance_m), 3),
+        "bearing_deg": None if det is None else round(float(det.bearing_deg), 2),
     }
 
 
@@ -142,6 +158,12 @@ class Recorder:
             if record != self._last_decision:
                 self._last_decision = record
                 thread.offer(EventItem({"t_s": item.t_s, "kind": "decision", **record}))
+        elif item.kind == "classified":
+            thread.offer(
+                EventItem(
+                    {"t_s": item.t_s, "kind": "classified", **classified_record(item.payload, item.t_s)}
+                )
+            )
 
     def _warn_stopped(self, reason: str) -> None:
         if self._warned:

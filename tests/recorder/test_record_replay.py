@@ -76,7 +76,7 @@ async def test_record_a_flight_then_replay_gives_the_same_commands(tmp_path: Pat
     # events and decisions: the same accepted commands as the daemon's own log
     assert rec.accepted_commands() == live
     kinds = {e["kind"] for e in rec.events}
-    assert kinds == {"event", "decision"}
+    assert kinds == {"event", "decision", "classified"}
     assert rec.summary["settings"]["record"]["dir"] == str(flights)
     assert rec.summary["stopped_early"] is None
     assert rec.summary["exit_code"] == 0
