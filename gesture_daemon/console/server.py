@@ -5,11 +5,14 @@ default; off loopback every request needs the token; the buttons are POSTs that 
 the Origin; on loopback the Host must be a loopback name, against DNS rebinding), the client limit,
 and the frame fan-out (JPEG encoding in the console's own worker thread, at most ``max_fps``, the
 newest frame wins, so a slow client gets fewer frames and never holds anyone up). Must not: read
-files at request time (the page is read from the package once, at start), change the config, or
-reach into the pilot: it reads ``Telemetry`` and asks for hover/land through ``request``.
+files at request time but a listed flight's review (the page is read from the package once, at
+start), change the config, or
+reach into the pilot: it reads ``Telemetry`` and asks for hover/land through ``request``. The
+recorded flights are ``console.flights``'s (which reads ``record.dir`` off the loop).
 
 Endpoints: ``GET /`` (the page), ``GET /console.js``, ``GET /console.css``, ``GET /api/state``
-(JSON), ``GET /video.mjpg`` (``multipart/x-mixed-replace``), ``POST /api/hover``, ``POST /api/land``.
+(JSON), ``GET /video.mjpg`` (``multipart/x-mixed-replace``), ``POST /api/hover``, ``POST /api/land``,
+``GET /api/flights`` (the recorded flights, JSON), ``GET /flights/NAME`` (a flight's review page).
 The token goes in the ``X-Console-Token`` header or the ``token`` query parameter.
 """
 
@@ -29,10 +32,12 @@ from typing import Any
 from aiohttp import web
 
 from gesture_daemon.config import Settings
+from gesture_daemon.console.flights import FlightShelf, ReviewFailed
 from gesture_daemon.console.overlay import OverlayError, encode_frame
 from gesture_daemon.console.state import ConsoleState
 from gesture_daemon.control.events import OperatorRequest
 from gesture_daemon.logs import get_logger
+from gesture_daemon.recorder.recorder import record_root
 from gesture_daemon.telemetry import Telemetry
 
 KINDS = ("frame", "classified", "event", "decision", "navdata")
@@ -66,6 +71,9 @@ _SECURITY_HEADERS = {
     "Referrer-Policy": "no-referrer",
     "Cache-Control": "no-store",
 }
+
+_REVIEW_CSP = "default-src 'none'; img-src data:; style-src 'unsafe-inline'; frame-ancestors 'none'"
+"""A review page holds its pictures and style inline, and nothing else."""
 
 LOOPBACK_NAMES = ("localhost", "127.0.0.1", "[::1]", "::1")
 
@@ -124,6 +132,7 @@ class Console:
                 # Logged once: the operator needs it to open the page from another machine.
                 self.log.warning("console_token_generated", token=self.token, bind=self.config.bind)
         self.state = ConsoleState(settings)
+        self.flights = FlightShelf(record_root(settings.record))
         self.started = asyncio.Event()
         self.url: str | None = None
         self.clients = 0
@@ -200,6 +209,8 @@ class Console:
         app.router.add_get("/video.mjpg", self._video)
         app.router.add_post("/api/hover", self._hover)
         app.router.add_post("/api/land", self._land)
+        app.router.add_get("/api/flights", self._flights)
+        app.router.add_get("/flights/{name}", self._review)
         return app
 
     # ------------------------------------------------------------------ telemetry
@@ -297,7 +308,8 @@ class Console:
             exc.headers.update(_SECURITY_HEADERS)
             raise
         if not resp.prepared:
-            resp.headers.update(_SECURITY_HEADERS)
+            for key, value in _SECURITY_HEADERS.items():
+                resp.headers.setdefault(key, value)  # a review page brings its own policy
         return resp
 
     def _refuse(self, request: web.Request, status: int, why: str) -> web.Response:
@@ -321,6 +333,23 @@ class Console:
             "frames_encoded": self.frames_encoded,
         }
         return web.json_response(snap)
+
+    async def _flights(self, request: web.Request) -> web.Response:
+        return web.json_response({"flights": await self.flights.flights()})
+
+    async def _review(self, request: web.Request) -> web.StreamResponse:
+        name = request.match_info["name"]
+        try:
+            page = await self.flights.review(name)
+        except ReviewFailed as err:
+            self.log.warning("console_review_failed", flight=name, error=str(err))
+            return web.Response(status=500, text=f"no review of {name}: {err}\n")
+        if page is None:
+            raise web.HTTPNotFound(text=f"no recorded flight {name}\n")
+        self.log.info("console_review_served", flight=name)
+        return web.FileResponse(
+            page, headers={"Content-Security-Policy": _REVIEW_CSP, "Content-Type": "text/html"}
+        )
 
     async def _hover(self, request: web.Request) -> web.Response:
         return self._operator(request, "hover")

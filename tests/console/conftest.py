@@ -81,8 +81,10 @@ StartConsole = Callable[..., Any]
 async def start_console() -> AsyncIterator[StartConsole]:
     running: list[tuple[asyncio.Task[None], Running]] = []
 
-    async def start(**console: Any) -> Running:
-        settings = parse_settings({"console": {"enabled": True, "bind": "127.0.0.1:0", **console}})
+    async def start(record: dict[str, Any] | None = None, **console: Any) -> Running:
+        settings = parse_settings(
+            {"console": {"enabled": True, "bind": "127.0.0.1:0", **console}, "record": record or {}}
+        )
         tel = Telemetry()
         requests: list[OperatorRequest] = []
         c = Console(settings, tel, requests.append)

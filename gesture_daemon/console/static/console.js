@@ -1,4 +1,4 @@
-// gesture-daemon operator console: polls /api/state, shows /video.mjpg, sends Hover and Land.
+// gesture-daemon operator console: polls /api/state, shows /video.mjpg, sends Hover and Land, lists the recorded flights.
 "use strict";
 (function () {
   const token = new URLSearchParams(window.location.search).get("token") || "";
@@ -92,6 +92,26 @@
       note.textContent = cmd + " not sent: " + e;
     }
   }
+  async function listFlights() {
+    try {
+      const r = await fetch("api/flights" + query, { cache: "no-store", headers: headers });
+      const flights = r.ok ? (await r.json()).flights : [];
+      const list = $("flights");
+      list.replaceChildren();
+      for (const f of flights) {
+        const item = document.createElement("li");
+        const link = document.createElement("a");
+        link.href = "flights/" + encodeURIComponent(f.name) + query;
+        link.target = "_blank";
+        link.textContent = f.name;
+        item.append(link, " " + f.megabytes.toFixed(1) + " MB" + (f.complete ? "" : " (being recorded or cut short)"));
+        list.append(item);
+      }
+      if (!flights.length) list.innerHTML = '<li class="small">none</li>';
+    } catch (e) { /* the list is a convenience: the next try comes */ }
+    setTimeout(listFlights, 30000);
+  }
+  listFlights();
   $("hover").addEventListener("click", () => send("hover"));
   $("land").addEventListener("click", () => send("land"));
   poll();
