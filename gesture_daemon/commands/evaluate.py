@@ -1,6 +1,6 @@
 """``gesture-daemon evaluate --data DIR [--json FILE] [--report DIR] [--labels a=b,...] [--config FILE]``.
 
-Owns: the command line around ``train.evaluate`` and ``train.report``: reading the dataset,
+Owns: the command line around ``train.evaluate``, ``train.report`` and ``train.report_page``: reading the dataset,
 running the recognizer, printing Table 2 and the other figures, writing JSON and the report.
 Must not: hold evaluation logic.
 """
@@ -16,6 +16,7 @@ from gesture_daemon.commands.detect import settings_and_base
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.train.evaluate import Sample, evaluate, load_dataset
 from gesture_daemon.train.report import summary_text, write_report
+from gesture_daemon.train.report_page import write_report_page
 from gesture_daemon.train.shrink import held_out, parse_frame, photo_backgrounds, shrink_samples
 from gesture_daemon.vision.backends import BACKENDS, make_recognizer
 
@@ -32,7 +33,12 @@ def register(sub: Any) -> None:
     )
     p.add_argument("--data", required=True, metavar="DIR", help="the labelled dataset folder")
     p.add_argument("--json", metavar="FILE", help="write every figure as JSON to FILE")
-    p.add_argument("--report", metavar="DIR", help="write report.md, table2.png and confusion.png into DIR")
+    p.add_argument(
+        "--report",
+        metavar="DIR",
+        help="write report.md, table2.png, confusion.png and report.html (recall against hand size, "
+        "the confusion table, tiles of misses and false gestures) into DIR",
+    )
     p.add_argument(
         "--labels",
         metavar="A=B,...",
@@ -112,6 +118,7 @@ def run(args: argparse.Namespace) -> int:
     if args.report:
         try:
             written = write_report(out, Path(args.report))
+            written["page"] = write_report_page(result, Path(args.report))
         except OSError as err:
             raise UserInputError(f"--report {args.report}: cannot write ({err})") from None
         print("report: " + ", ".join(str(p) for p in written.values()))

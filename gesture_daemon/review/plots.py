@@ -103,7 +103,8 @@ def _finish(fig: Figure, ax: Axes, data: ReviewData, ylabel: str) -> None:
     fig.subplots_adjust(left=0.08, right=0.92, bottom=0.2, top=0.95)
 
 
-def _svg(fig: Figure, salt: str) -> str:
+def to_svg(fig: Figure, salt: str) -> str:
+    """``fig`` as SVG text to inline in a page (ids made unique by ``salt``); the figure is closed."""
     buf = io.StringIO()
     with plt.rc_context({"svg.fonttype": "none", "svg.hashsalt": salt}):
         fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
@@ -155,7 +156,7 @@ def timeline(data: ReviewData) -> Plot:
     caption = (
         "flight phases, accepted and refused commands, failsafes (from trigger to clear), faults, pictures"
     )
-    return Plot("timeline", "Timeline", _svg(fig, "timeline"), caption, _x_end(data))
+    return Plot("timeline", "Timeline", to_svg(fig, "timeline"), caption, _x_end(data))
 
 
 def _lines(
@@ -177,7 +178,7 @@ def _lines(
     if len(columns) > 1 and len(t):
         ax.legend(loc="upper right", fontsize=8)
     _finish(fig, ax, data, ylabel)
-    return Plot(pid, title, _svg(fig, pid), caption)
+    return Plot(pid, title, to_svg(fig, pid), caption)
 
 
 def _line(ax: Axes, t: np.ndarray, y: np.ndarray, label: str, empty: str, colour: str | None = None) -> bool:
@@ -228,7 +229,7 @@ def motion(data: ReviewData) -> Plot:
         yaw: dict[str, Any] = {"linewidth": 0.8, "color": "#8250df", "alpha": 0.7, "label": "yaw rate"}
         _right(ax, "yaw rate, °/s", lambda a: a.plot(tt, yy, **yaw), from_zero=False)
     _finish(fig, ax, data, "velocity, m/s")
-    return Plot("motion", "Velocities and yaw rate", _svg(fig, "motion"), "from the drone's navdata")
+    return Plot("motion", "Velocities and yaw rate", to_svg(fig, "motion"), "from the drone's navdata")
 
 
 def operator(data: ReviewData) -> Plot:
@@ -245,7 +246,7 @@ def operator(data: ReviewData) -> Plot:
         _right(ax, "bearing, ° (right +)", lambda a: a.plot(*_thin(t, bearing), ".", **dots), from_zero=False)
     _finish(fig, ax, data, "distance, m")
     caption = "estimated from the hand the recognizer found in each frame"
-    return Plot("operator", "Operator distance and bearing", _svg(fig, "operator"), caption)
+    return Plot("operator", "Operator distance and bearing", to_svg(fig, "operator"), caption)
 
 
 def _runs(t: np.ndarray, values: list[str | None], end: float) -> dict[str, list[tuple[float, float]]]:
@@ -279,7 +280,7 @@ def gestures(data: ReviewData) -> Plot:
         ax.legend(loc="upper left", fontsize=7, ncol=min(8, len(runs) + 1))
     _finish(fig, ax, data, "score")
     caption = "the gesture recognized in each frame (coloured strip) and its score (0 where no hand)"
-    return Plot("gestures", "Recognized gesture per frame", _svg(fig, "gestures"), caption)
+    return Plot("gestures", "Recognized gesture per frame", to_svg(fig, "gestures"), caption)
 
 
 def latency(data: ReviewData) -> Plot:
@@ -294,7 +295,7 @@ def latency(data: ReviewData) -> Plot:
         _right(ax, "frames lost", lambda a: a.bar(at, n, width=0.3, color="#cf222e", label="frames lost"))
     _finish(fig, ax, data, "ms")
     caption = "a frame's arrival to its recognizer result (when the pilot gets it); gaps in frame numbers"
-    return Plot("latency", "Frame-to-decision latency and dropped frames", _svg(fig, "latency"), caption)
+    return Plot("latency", "Frame-to-decision latency and dropped frames", to_svg(fig, "latency"), caption)
 
 
 def link(data: ReviewData) -> Plot:
@@ -315,7 +316,7 @@ def link(data: ReviewData) -> Plot:
         )
     _finish(fig, ax, data, "ms")
     caption = "time between navdata packets; video frames per second"
-    return Plot("link", "Link health", _svg(fig, "link"), caption)
+    return Plot("link", "Link health", to_svg(fig, "link"), caption)
 
 
 PLOTS: tuple[Callable[[ReviewData], Plot], ...] = (

@@ -67,6 +67,12 @@ def test_evaluate_writes_json_with_the_documented_keys(
     for png in ("table2.png", "confusion.png"):
         img = cv2.imread(str(report / png))
         assert img is not None and img.shape[0] > 100 and img.shape[1] > 300
+    page = (report / "report.html").read_text()
+    assert 'id="recall-by-size"' in page and 'id="recall-by-distance"' in page and "<svg" in page
+    assert 'id="confusion"' in page and "none (other poses, no hand)" in page
+    misses = page.count('class="thumb"')
+    wrong = sum(1 for r in data["per_gesture"].values() for _ in range(r["n"] - r["true_positives"]))
+    assert misses >= min(wrong, 24) and "<script" not in page
 
 
 def test_evaluate_on_annotations_csv_with_labels(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
