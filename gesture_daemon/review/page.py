@@ -156,10 +156,15 @@ def build_review(folder: Path) -> str:
         _thumbs(data),
         *(_figure(p) for p in rest),
     ]
+    return offline_page(f"Flight review {folder.name}", body)
+
+
+def offline_page(title: str, body: list[str]) -> str:
+    """A whole page around ``body``: the shared style, and the policy that forbids any fetch."""
     return (
         '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
         f'<meta http-equiv="Content-Security-Policy" content="{CSP}">'
-        f"<title>Flight review {_e(folder.name)}</title><style>{STYLE}</style></head>"
+        f"<title>{_e(title)}</title><style>{STYLE}</style></head>"
         f"<body>{''.join(body)}</body></html>\n"
     )
 

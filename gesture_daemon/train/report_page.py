@@ -19,7 +19,7 @@ import cv2
 import numpy as np
 
 from gesture_daemon.config import GESTURES
-from gesture_daemon.review.page import CSP, STYLE
+from gesture_daemon.review.page import offline_page
 from gesture_daemon.review.plots import WIDTH_IN, to_svg
 from gesture_daemon.train.evaluate import NONE, DatasetError, Evaluation, FrameResult
 
@@ -144,12 +144,7 @@ def report_page(ev: Evaluation) -> str:
     body.append(
         "<h2>False gestures (a gesture said where there was none, or another)</h2>" + _tiles(false, "false")
     )
-    return (
-        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
-        f'<meta http-equiv="Content-Security-Policy" content="{CSP}">'
-        f"<title>Recognizer evaluation</title><style>{STYLE}</style></head>"
-        f"<body>{''.join(body)}</body></html>\n"
-    )
+    return offline_page("Recognizer evaluation", body)
 
 
 def write_report_page(ev: Evaluation, out_dir: Path) -> Path:
