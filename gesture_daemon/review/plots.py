@@ -276,8 +276,9 @@ def gestures(data: ReviewData) -> Plot:
             ax.broken_barh(spans, (1.05, 0.2), color=cmap(i % 10), label=g)
         tt, yy = _thin(c.t, np.nan_to_num(c.columns["score"], nan=0.0))
         ax.plot(tt, yy, linewidth=0.8, color="#24292f", label="score")
-        ax.set_ylim(0, 1.3)
-        ax.legend(loc="upper left", fontsize=7, ncol=min(8, len(runs) + 1))
+        ax.set_ylim(0, 1.75)  # the legend's row above the strip
+        ax.set_yticks([0, 0.5, 1.0])
+        ax.legend(loc="upper left", fontsize=7, ncol=min(9, len(runs) + 1))
     _finish(fig, ax, data, "score")
     caption = "the gesture recognized in each frame (coloured strip) and its score (0 where no hand)"
     return Plot("gestures", "Recognized gesture per frame", to_svg(fig, "gestures"), caption)
