@@ -65,7 +65,7 @@ def _recall_plot(ev: Evaluation, key: str) -> str | None:
     if not drawn:
         plt.close(fig)
         return None
-    ax.set_xscale("log")
+    ax.set_xlim(left=0)
     ax.set_ylim(-0.02, 1.02)
     ax.set_xlabel(label)
     ax.set_ylabel("recall")
@@ -128,7 +128,7 @@ def _tiles(results: list[FrameResult], element_id: str) -> str:
 def report_page(ev: Evaluation) -> str:
     """The page's text."""
     misses = [r for r in ev.gesture_results if not r.correct]
-    false = [r for r in ev.results if r.output is not None and not r.correct and r.predicted != NONE]
+    false = [r for r in ev.results if r.output is not None and not r.correct]  # elsewhere, or another
     body = [f"<h1>Recognizer evaluation: {html.escape(ev.dataset or 'dataset')}</h1>"]
     body.append(
         f"<p>{len(ev.results)} frames: {len(ev.gesture_results)} with a gesture, {len(ev.free_results)} without.</p>"
@@ -142,7 +142,8 @@ def report_page(ev: Evaluation) -> str:
         "<h2>Missed gestures (green: truth, red: the recognizer's box)</h2>" + _tiles(misses, "misses")
     )
     body.append(
-        "<h2>False gestures (a gesture said where there was none, or another)</h2>" + _tiles(false, "false")
+        "<h2>False gestures (a gesture said where there was none, off the hand, or another)</h2>"
+        + _tiles(false, "false")
     )
     return offline_page("Recognizer evaluation", body)
 
