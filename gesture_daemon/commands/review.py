@@ -26,10 +26,11 @@ def register(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from gesture_daemon.recorder.layout import REVIEW
     from gesture_daemon.review.page import write_review
 
     started = time.monotonic()
-    out = args.out if args.out is not None else args.flight / "review.html"
+    out = args.out if args.out is not None else args.flight / REVIEW
     write_review(args.flight, out)
     size_kb = out.stat().st_size / 1024
     print(f"review: {out} ({size_kb:.0f} kB, {time.monotonic() - started:.1f} s)")

@@ -22,7 +22,7 @@ from gesture_daemon.recorder import layout
 
 MAX_LISTED = 200
 BUILD_TIMEOUT_S = 300.0
-REVIEW = "review.html"
+REVIEW = layout.REVIEW
 
 
 class ReviewFailed(Exception):

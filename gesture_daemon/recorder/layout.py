@@ -14,7 +14,8 @@ A flight folder (named by its start time in UTC, ``20261217T212132Z``) holds:
 - ``events.jsonl``: the daemon's structured events (``"kind": "event"``), its decisions when they
   change (``"kind": "decision"``) and every recognizer result (``"kind": "classified"``), one JSON
   object per line, each with ``t_s``;
-- ``flight.json``: a summary: start time, clock, counters, sizes, why recording stopped.
+- ``flight.json``: a summary: start time, clock, counters, sizes, why recording stopped;
+- ``review.html``, later: the flight's review page (``gesture-daemon review``), not the recorder's.
 
 Times (``arrival_s``, ``t_s``) are the daemon's monotonic clock; ``flight.json`` maps it to UTC.
 """
@@ -36,6 +37,7 @@ FRAMES = "frames.csv"
 NAVDATA = "navdata.bin"
 EVENTS = "events.jsonl"
 SUMMARY = "flight.json"
+REVIEW = "review.html"
 NAVDATA_MAGIC = b"GDNAV001"
 NAVDATA_RECORD = struct.Struct("<dI")
 FRAME_COLUMNS = ("pts_ms", "arrival_s", "frame_number", "keyframe", "bytes")
