@@ -238,12 +238,12 @@ def operator(data: ReviewData) -> Plot:
     if not len(c) or np.all(np.isnan(c.columns["distance_m"])):
         _nothing(ax, "no hand seen" if len(c) else "no recognizer results")
     else:
-        seen = ~np.isnan(c.columns["distance_m"])
-        t, distance, bearing = c.t[seen], c.columns["distance_m"][seen], c.columns["bearing_deg"][seen]
-        ax.plot(*_thin(t, distance), ".", markersize=2, color="#0969da", label="distance")
+        # lines broken where no hand was seen (NaN), thinned: dots would cost a mark per frame
+        distance, bearing = c.columns["distance_m"], c.columns["bearing_deg"]
+        ax.plot(*_thin(c.t, distance), linewidth=1.2, color="#0969da", label="distance")
         ax.legend(loc="upper left", fontsize=8)
-        dots: dict[str, Any] = {"markersize": 2, "color": "#bc4c00", "label": "bearing"}
-        _right(ax, "bearing, ° (right +)", lambda a: a.plot(*_thin(t, bearing), ".", **dots), from_zero=False)
+        style: dict[str, Any] = {"linewidth": 1.0, "color": "#bc4c00", "label": "bearing"}
+        _right(ax, "bearing, ° (right +)", lambda a: a.plot(*_thin(c.t, bearing), **style), from_zero=False)
     _finish(fig, ax, data, "distance, m")
     caption = "estimated from the hand the recognizer found in each frame"
     return Plot("operator", "Operator distance and bearing", to_svg(fig, "operator"), caption)
