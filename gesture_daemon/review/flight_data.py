@@ -74,6 +74,7 @@ class ReviewData:
     classified: Series = field(default_factory=_empty)
     """score, distance_m, bearing_deg, latency_s (NaN where no hand), and ``gestures`` alongside."""
     gestures: list[str | None] = field(default_factory=list)
+    navdata_packets: int = 0
     marks: list[Mark] = field(default_factory=list)
     commands: list[Mark] = field(default_factory=list)
     missing: list[str] = field(default_factory=list)
@@ -241,6 +242,7 @@ def load_review_data(folder: Path) -> ReviewData:
     duration = max(times) - t0 if times else 0.0
     nav, gaps = _navdata_series(packets, t0)
     data = ReviewData(folder, summary, t0, max(0.0, duration), nav, gaps, missing=missing)
+    data.navdata_packets = len(packets)
     if frames:
         data.frames = Series(
             np.array([f.arrival_s - t0 for f in frames]),

@@ -66,7 +66,7 @@ def _header(data: ReviewData) -> str:
         ("ended", f"{s.get('reason', 'unknown')} (exit code {s.get('exit_code', '?')})"),
         (
             "recorded",
-            f"{len(data.frames)} video frames, {s.get('navdata_packets', '?')} navdata packets, "
+            f"{len(data.frames)} video frames, {data.navdata_packets} navdata packets, "
             f"{len(data.classified)} recognizer results",
         ),
     ]

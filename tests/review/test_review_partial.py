@@ -32,6 +32,7 @@ def test_a_killed_flight_still_gives_a_review_saying_what_is_missing(tmp_path: P
     # what is there is drawn: the take-off, the failsafe (never cleared) and the phases
     assert 'id="command-0"' in page and 'id="failsafe-0"' in page and 'id="phase-1"' in page
     assert "video_silent: hover (never cleared)" in page
+    assert "0 video frames, 40 navdata packets, 0 recognizer results" in page  # counted, not flight.json's
     for plot in ("timeline", "altitude", "battery", "motion", "link"):
         assert f'id="plot-{plot}"' in page
 
