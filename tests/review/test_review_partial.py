@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from gesture_daemon.cli import main
 from gesture_daemon.recorder.writer import FlightWriter
 from gesture_daemon.review.flight_data import NotAFlightError, load_review_data
 from gesture_daemon.review.page import build_review
@@ -43,7 +44,8 @@ def test_a_flight_with_only_its_summary_is_reviewed_as_empty(tmp_path: Path) -> 
     writer.close({"exit_code": 0})
     for name in ("events.jsonl", "navdata.bin", "frames.csv"):
         (folder / name).unlink()
-    page = build_review(folder)
+    assert main(["review", str(folder)]) == 0  # by default, into the flight's folder
+    page = (folder / "review.html").read_text(encoding="utf-8")
     for name in ("events.jsonl", "navdata.bin", "frames.csv", "video.mp4"):
         assert f"{name} is missing" in page
     assert "no navdata" in page
