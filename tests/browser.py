@@ -6,15 +6,14 @@ packages to install; under ``CI=true`` a missing browser fails the test (CI must
 
 from __future__ import annotations
 
-import os
-import shutil
 from pathlib import Path
 
-import pytest
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 
-INSTALL = "apt-get install chromium chromium-driver"
+from tests.system_programs import require
+
+PACKAGES = "chromium chromium-driver"
 HEADLESS_FLAGS = [
     "--headless",
     "--no-sandbox",
@@ -29,15 +28,10 @@ HEADLESS_FLAGS = [
 
 def browser_or_skip() -> tuple[str, str]:
     """The chromium and chromedriver paths; skip (or fail, under CI) when either is missing."""
-    chromium = shutil.which("chromium") or "/usr/bin/chromium"
-    driver = shutil.which("chromedriver") or "/usr/bin/chromedriver"
-    absent = [p for p in (chromium, driver) if not os.access(p, os.X_OK)]
-    if absent:
-        why = f"no browser ({', '.join(absent)} missing): {INSTALL}"
-        if os.environ.get("CI", "").lower() == "true":
-            pytest.fail(f"CI=true but {why}")
-        pytest.skip(why)
-    return chromium, driver
+    return (
+        require("chromium", PACKAGES, "a browser test"),
+        require("chromedriver", PACKAGES, "a browser test"),
+    )
 
 
 def start_chromium(

@@ -21,48 +21,17 @@ from typing import Any
 import cv2
 import numpy as np
 from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
 from selenium.webdriver.support.ui import WebDriverWait
-from system_programs import require
 
 from gesture_daemon.daemon import Daemon
 from gesture_daemon.sim.simulator import Simulator
+from tests.browser import browser_or_skip, start_chromium
 
 from .harness import fly, settings_for
 
-BROWSER_PACKAGES = "chromium chromium-driver"
-FLAGS = (
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--window-size=1120,720",
-)
 GUARD_S = 120.0
 """Failure guard for every wait in the browser (the machine may be heavily loaded)."""
-
-
-def browser() -> tuple[str, str]:
-    """chromium and chromedriver; skips (outside CI) or fails (CI) when either is missing."""
-    return (
-        require("chromium", BROWSER_PACKAGES, "the console's browser test"),
-        require("chromedriver", BROWSER_PACKAGES, "the console's browser test"),
-    )
-
-
-def make_driver(profile: Path) -> webdriver.Chrome:
-    chromium, chromedriver = browser()
-    opts = webdriver.ChromeOptions()
-    opts.binary_location = chromium
-    for flag in FLAGS:
-        opts.add_argument(flag)
-    opts.add_argument(f"--user-data-dir={profile}")
-    return webdriver.Chrome(service=Service(chromedriver), options=opts)
 
 
 def text_of(driver: webdriver.Chrome, element_id: str) -> str:
@@ -80,7 +49,7 @@ def video_centre(png: bytes, rect: dict[str, float]) -> np.ndarray:
 
 
 async def test_console_in_a_browser_shows_the_flight_and_lands_it(tmp_path: Path) -> None:
-    browser()  # before anything flies
+    browser_or_skip()  # before anything flies
     # Frames up to 3 s old count here: on a loaded machine the recognizer lags, and this test is
     # about the console, not the recognizer's latency.
     settings = settings_for(
@@ -105,7 +74,7 @@ async def test_console_in_a_browser_shows_the_flight_and_lands_it(tmp_path: Path
         # loaded machine the browser's own CPU would only slow the recognizer down).
         await sim.wait_for(lambda s: s["phase"] in ("flying", "hovering"), GUARD_S)
         profile = Path(tempfile.mkdtemp(prefix="console-chromium-", dir=tmp_path))
-        driver = await asyncio.to_thread(make_driver, profile)
+        driver = await asyncio.to_thread(start_chromium, profile)
         try:
             await asyncio.to_thread(driver.get, console.url)
             seen["title"] = driver.title

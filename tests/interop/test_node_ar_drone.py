@@ -23,12 +23,12 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from system_programs import require
 
 from gesture_daemon.ardrone.pave import FrameType, PaveParser
 from gesture_daemon.config import Settings
 from gesture_daemon.link.h264 import H264Decoder
 from gesture_daemon.sim.simulator import SimPorts, Simulator
+from tests.system_programs import require
 
 INTEROP_DIR = Path(__file__).resolve().parents[2] / "interop" / "node"
 AR_DRONE_VERSION = "0.3.3"

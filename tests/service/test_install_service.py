@@ -11,11 +11,11 @@ import sys
 from pathlib import Path
 
 import pytest
-from system_programs import require
 
 from gesture_daemon.cli import main
 from gesture_daemon.config import load_settings
 from gesture_daemon.service_install import UNIT_NAME, make_layout, render_config, render_unit
+from tests.system_programs import require
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -11,7 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from system_programs import require
+from tests.system_programs import require
 
 PROBE = Path(__file__).with_name("mdwe_probe.py")
 ROOT = Path(__file__).resolve().parents[2]

@@ -8,9 +8,8 @@ import stat
 import subprocess
 from pathlib import Path
 
-from system_programs import require
-
 from gesture_daemon.service_install import UNIT_NAME, make_layout, render_unit
+from tests.system_programs import require
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATE = ROOT / "systemd" / UNIT_NAME
