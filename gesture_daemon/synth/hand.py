@@ -38,6 +38,12 @@ OTHER_HAND_POSES: tuple[str, ...] = (
     "ok_sign",
     "relaxed",
     "back_of_hand",
+    "call",
+    "rock",
+    "thumbs_down",
+    "four_fingers",
+    "pinch",
+    "half_closed",
 )
 
 
@@ -582,6 +588,67 @@ def base_pose(name: str, style: str = "realistic") -> HandPose:
             (_ext(7), _ext(0), _ext(-6), _ext(-14)),
             _THUMB_OPEN,
             _THUMB_OPEN_DORSAL,
+        )
+    if name == "call":  # "call me": thumb and little finger out, the others curled
+        return HandPose(
+            "call",
+            "right",
+            "palm",
+            (_curl(3), _curl(0), _curl(-3), _ext(-18, 5)),
+            _THUMB_OPEN,
+            _THUMB_OPEN_DORSAL,
+        )
+    if name == "rock":  # index and little finger up, thumb over the curled middle and ring
+        return HandPose(
+            "rock",
+            "right",
+            "palm",
+            (_ext(8), _curl(0), _curl(-3), _ext(-14)),
+            _THUMB_ACROSS,
+            _THUMB_ACROSS_DORSAL,
+        )
+    if name == "thumbs_down":
+        return HandPose(
+            "thumbs_down",
+            "right",
+            "palm",
+            (_curl(3), _curl(0), _curl(-3), _curl(-6)),
+            _THUMB_UP,
+            _THUMB_UP_DORSAL,
+            roll_deg=-90.0,
+        )
+    if name == "four_fingers":  # four fingers up, the thumb folded across the palm
+        return HandPose(
+            "four_fingers",
+            "right",
+            "palm",
+            (_ext(9), _ext(1), _ext(-7), _ext(-17)),
+            _THUMB_ACROSS,
+            _THUMB_ACROSS_DORSAL,
+        )
+    if name == "pinch":  # thumb and index tips together, the other fingers curled
+        return HandPose(
+            "pinch",
+            "right",
+            "palm",
+            (FingerPose(-4, 50, 75, 40), _curl(0), _curl(-3), _curl(-6)),
+            ((0.30, 0.75, 0.45), (0.0, 0.80, 0.60), (-0.20, 0.75, 0.60)),
+            (1.0, 0.0, -0.3),
+            yaw_deg=-40.0,
+        )
+    if name == "half_closed":  # every finger half way between open and a fist
+        return HandPose(
+            "half_closed",
+            "right",
+            "palm",
+            (
+                FingerPose(4, 50, 60, 35),
+                FingerPose(0, 52, 62, 36),
+                FingerPose(-4, 54, 64, 38),
+                FingerPose(-8, 56, 66, 40),
+            ),
+            _THUMB_RESTING,
+            _THUMB_ACROSS_DORSAL,
         )
     raise ValueError(f"unknown hand pose {name!r}")
 
