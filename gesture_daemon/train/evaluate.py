@@ -92,6 +92,8 @@ class Sample:
     source: str = "synth"
     composite: Any = None
     """A ``train.shrink.Composite``: the photograph shrunk onto a drone-sized frame (else ``None``)."""
+    pose: str | None = None
+    """What the frame's largest hand shows, by its own name (``three_fingers``, ``thumbs_up``, ...)."""
 
     @property
     def gesture(self) -> str:
@@ -243,8 +245,17 @@ def read_annotations_csv(data_dir: Path, rules: Sequence[LabelRule]) -> list[Sam
                 if target is None:
                     continue
                 objects.append(Truth(target, transform_box(box, width, height, transform)))
+            largest = max(raw, key=lambda lb: lb[1][2] * lb[1][3])[0]
+            pose = largest + (f"@{transform}" if transform else "")
             samples.append(
-                Sample(data_dir / file, tuple(objects), session=session, transform=transform, source="real")
+                Sample(
+                    data_dir / file,
+                    tuple(objects),
+                    session=session,
+                    transform=transform,
+                    source="real",
+                    pose=pose,
+                )
             )
     if not samples:
         raise DatasetError(f"{path}: no rows match the label mapping")
@@ -326,6 +337,7 @@ def _synth_sample(data_dir: Path, row: dict[str, str]) -> Sample:
         distance_m=float(distance) if distance else None,
         session=None,
         source="synth",
+        pose=row.get("pose") or None,
     )
 
 
@@ -472,6 +484,20 @@ class Evaluation:
                 mislocated += 1
         return {"labels": list(LABELS), "matrix": m, "mislocated": mislocated}
 
+    def other_poses(self) -> dict[str, dict[str, Any]]:
+        """Per pose shown on gesture-free frames (three fingers, thumbs up, ...): frames, and how many
+        were read as each gesture; ``false_rate`` is the share read as any gesture."""
+        out: dict[str, dict[str, Any]] = {}
+        for r in self.free_results:
+            if not r.sample.pose:
+                continue
+            row = out.setdefault(r.sample.pose, {"n": 0, "read_as": dict.fromkeys(LABELS, 0)})
+            row["n"] += 1
+            row["read_as"][r.predicted] += 1
+        for row in out.values():
+            row["false_rate"] = round(1.0 - row["read_as"][NONE] / row["n"], 4)
+        return dict(sorted(out.items()))
+
     def per_gesture(self) -> dict[str, dict[str, Any]]:
         """Precision, recall and accuracy per gesture (a wrong-place detection costs precision)."""
         out = {}
@@ -539,6 +565,7 @@ class Evaluation:
             "paper": {"mean": PAPER_MEAN, "best_scene": PAPER_BEST_SCENE, "per_cell": None},
             "false_positives_per_1000": self.false_positives_per_1000(),
             "confusion": self.confusion(),
+            "other_poses": self.other_poses(),
             "per_gesture": self.per_gesture(),
             "per_session": self.per_session(),
             "distance_error": self.distance_error(),

@@ -87,6 +87,8 @@ def summary_text(data: dict[str, Any]) -> str:
             f"detections={s['detections']})"
         )
     out.append(confusion_text(data))
+    if data.get("other_poses"):
+        out.append(other_poses_text(data))
     de = data["distance_error"]
     out.append(
         f"distance error (relative): median {_fmt(de['median_rel'], 3)}, p90 {_fmt(de['p90_rel'], 3)}, "
@@ -109,6 +111,19 @@ def confusion_text(data: dict[str, Any]) -> str:
     for lab, row in zip(labels, conf["matrix"]):
         lines.append(f"{lab:<14}" + "".join(f"{v:>9}" for v in row))
     lines.append(f"right gesture in the wrong place (counted as none): {conf['mislocated']}")
+    return "\n".join(lines)
+
+
+def other_poses_text(data: dict[str, Any]) -> str:
+    """The other poses (none of the five) shown on gesture-free frames, and what each was read as."""
+    labels = data["confusion"]["labels"]
+    lines = [
+        "other poses (rows the pose shown, columns read as):",
+        " " * 20 + "".join(f"{lab[:8]:>9}" for lab in labels) + "    false",
+    ]
+    for pose, row in data["other_poses"].items():
+        cells = "".join(f"{row['read_as'].get(lab, 0):>9}" for lab in labels)
+        lines.append(f"{pose[:20]:<20}{cells}  {100 * row['false_rate']:6.1f} %")
     return "\n".join(lines)
 
 

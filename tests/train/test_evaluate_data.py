@@ -152,3 +152,30 @@ def test_judge_and_the_figures() -> None:
     assert pg["go"]["precision"] == 0.0
     assert ev.distance_error()["n"] == 1
     assert ev.distance_error()["median_rel"] == pytest.approx(1.0)  # estimated 1.0 m, truth 0.5 m
+
+
+def test_other_poses_are_tabled_by_what_they_were_read_as(tmp_path: Path) -> None:
+    from gesture_daemon.train.report import summary_text
+
+    p = Path("x.png")
+    thumbs = Sample(p, (), "well", "clear", pose="thumbs_up")
+    call = Sample(p, (), "well", "clear", pose="call")
+    rs = [
+        judge(thumbs, _det("fist", (0, 0, 30, 30)), 0.01),
+        judge(thumbs, None, 0.01),
+        judge(call, _det("little_finger", (0, 0, 30, 30)), 0.01),
+        judge(Sample(p, (), "well", "clear"), None, 0.01),  # an empty scene names no pose
+    ]
+    ev = Evaluation(rs)
+    other = ev.other_poses()
+    assert list(other) == ["call", "thumbs_up"]
+    assert other["thumbs_up"]["n"] == 2 and other["thumbs_up"]["read_as"]["fist"] == 1
+    assert other["thumbs_up"]["false_rate"] == 0.5
+    assert other["call"]["read_as"]["little_finger"] == 1
+    text = summary_text(ev.to_json())
+    assert "other poses" in text and "thumbs_up" in text
+    # hands-real: a gesture-free photograph names its largest hand's label
+    _write_csv(tmp_path)
+    by = {(s.path.name, s.transform): s for s in load_dataset(tmp_path)}
+    assert by[("b.jpg", "")].pose == "one_finger"
+    assert by[("b.jpg", "ccw")].pose == "one_finger@ccw"
