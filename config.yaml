@@ -170,6 +170,12 @@ vision:
     max_hand_tilt_deg: 70.0
     # Go: where the index points in the drone's unmirrored picture (as the renderer and `evaluate` draw it). Default: picture_left.
     go_points_to: picture_left
+    # Who names the gesture: the finger rules, the shape classifier (with the rules' direction checks), or both agreeing. Default: both.
+    decision: both
+    # The shape classifier's probability for its shape to count. Default: 0.5.
+    min_shape_probability: 0.5
+    # Weights of the shape classifier (`gesture-daemon train-gestures`; empty: the one shipped with the package). Default: ''.
+    shape_classifier: ''
     # The picture is mirrored (a selfie webcam); the drone's is not. Default: false.
     mirrored: false
     # Which of the operator's hands may show each gesture. Default: see below.

@@ -25,6 +25,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "inspect",
     "synth",
     "train",
+    "train_gestures",
     "detect",
     "evaluate",
     "replay",

@@ -235,6 +235,17 @@ class LandmarksConfig(_Model):
         "picture_left",
         description="Go: where the index points in the drone's unmirrored picture (as the renderer and `evaluate` draw it).",
     )
+    decision: Literal["rules", "classifier", "both"] = Field(
+        "both",
+        description="Who names the gesture: the finger rules, the shape classifier (with the rules' direction checks), or both agreeing.",
+    )
+    min_shape_probability: float = Field(
+        0.5, ge=0.0, le=1.0, description="The shape classifier's probability for its shape to count."
+    )
+    shape_classifier: str = Field(
+        "",
+        description="Weights of the shape classifier (`gesture-daemon train-gestures`; empty: the one shipped with the package).",
+    )
     mirrored: bool = Field(
         False, description="The picture is mirrored (a selfie webcam); the drone's is not."
     )

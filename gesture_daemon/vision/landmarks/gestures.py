@@ -1,8 +1,9 @@
 """Gestures and distance from the 21 hand landmarks.
 
 Owns: how extended each finger is (joint angles in the model's 3D points), where the index finger
-points, the rules that name the gesture (fist, palm, v_shape, little_finger, go, or none), its
-score, and the operator's distance from the palm's size. Must not: run a model or look at pixels.
+points, the rules that name the gesture (fist, palm, v_shape, little_finger, go, or none), their
+combination with the shape classifier's answer, the score, and the operator's distance from the
+palm's size. Must not: run a model or look at pixels.
 
 Landmark numbering (MediaPipe): 0 wrist; thumb 1-4 (CMC, MCP, IP, tip); index 5-8, middle 9-12,
 ring 13-16, pinky 17-20 (MCP, PIP, DIP, tip).
@@ -27,6 +28,12 @@ Theory of operation
   up for fist, palm, V and little finger (a hand hanging down by the body is no gesture), and
   within ``go_max_tilt_deg`` of the pointing side for go, like the index (an upright one-finger hand
   leaning over is not go).
+- With the shape classifier (``vision.landmarks.classifier``; ``decision``): ``both`` keeps the
+  rules' gesture only when the classifier gives that gesture's shape (go: ``index``) at least
+  ``min_shape_probability``, the score being the lower of the two; ``classifier`` takes the
+  classifier's shape (at least ``min_shape_probability``) with the rules' direction checks (go
+  sideways towards its side, the others upright); ``rules`` ignores the classifier. Other poses
+  (thumbs up, call, OK, ...) have no rule; the classifier's ``none`` is what rejects them.
 - Distance: the ratio of the palm's size in pixels (3D, from the landmark model's points) to its
   size in metres (from the model's world points, which assume an average adult hand scaled to
   ``hand_height_m``) gives the scale ``pixels per metre`` at the hand; ``distance = focal / scale``.
@@ -37,8 +44,11 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
+
+from gesture_daemon.vision.landmarks.classifier import SHAPE_OF_GESTURE, ShapeReading
 
 FINGERS: Mapping[str, tuple[int, int, int, int]] = {
     "index": (5, 6, 7, 8),
@@ -82,6 +92,10 @@ class RuleConfig:
     max_hand_tilt_deg: float = 70.0
     go_points_to: str = "picture_left"
     """``picture_right`` or ``picture_left``: where go's index points in the drone's (unmirrored) picture."""
+    decision: str = "rules"
+    """``rules``, ``classifier`` (the shape classifier names the shape, the direction rules stay) or
+    ``both`` (the rules' gesture counts only when the classifier names the same shape)."""
+    min_shape_probability: float = 0.5
 
 
 @dataclass(frozen=True)
@@ -93,6 +107,8 @@ class HandReading:
     extension: dict[str, float]
     index_angle_deg: float  # direction of the index finger, degrees clockwise from the picture's up
     scores: dict[str, float]
+    shape: str | None = None
+    """The shape classifier's answer (``None`` when the rules decided alone)."""
 
 
 def _angle_deg(u: np.ndarray, v: np.ndarray) -> float:
@@ -157,8 +173,54 @@ def _off(angle: float, target: float) -> float:
     return abs(((angle - target) + 180.0) % 360.0 - 180.0)
 
 
-def read_hand(points: np.ndarray, rules: RuleConfig) -> HandReading:
-    """Name the gesture of one hand from its 21 points (frame pixels, with the model's z)."""
+class ShapeReader(Protocol):
+    def read(self, points: np.ndarray) -> ShapeReading: ...
+
+
+def read_hand(points: np.ndarray, rules: RuleConfig, shapes: ShapeReader | None = None) -> HandReading:
+    """Name the gesture of one hand from its 21 points (frame pixels, with the model's z); with a
+    shape classifier, as ``rules.decision`` says (see the module docstring)."""
+    reading = _read_by_rules(points, rules)
+    if shapes is None or rules.decision == "rules":
+        return reading
+    shape = shapes.read(points)
+    scores = dict(reading.scores)
+    if rules.decision == "classifier":
+        # the classifier names the shape; the rules' direction checks (go sideways, the others
+        # upright) still apply: a rule score of 0 here is the direction's veto
+        for gesture in scores:
+            agrees = (
+                SHAPE_OF_GESTURE[gesture] == shape.shape and shape.probability >= rules.min_shape_probability
+            )
+            vetoed = _direction_veto(points, rules, gesture)
+            scores[gesture] = round(shape.probability, 4) if agrees and not vetoed else 0.0
+    else:
+        # the rules name the gesture; it stands if the classifier gives its shape enough probability
+        for gesture in scores:
+            p = shape.probabilities.get(SHAPE_OF_GESTURE[gesture], 0.0)
+            scores[gesture] = min(scores[gesture], p) if p >= rules.min_shape_probability else 0.0
+    best = max(scores, key=lambda g: scores[g])
+    score = scores[best]
+    threshold = rules.min_gesture_score if rules.decision == "both" else rules.min_shape_probability
+    gesture = best if score >= threshold and score > 0 else "none"
+    return HandReading(
+        gesture, round(score, 4), reading.extension, reading.index_angle_deg, scores, shape.shape
+    )
+
+
+def _direction_veto(points: np.ndarray, rules: RuleConfig, gesture: str) -> bool:
+    """Whether the hand's direction rules ``gesture`` out (go: not sideways; the others: not upright)."""
+    p = np.asarray(points, dtype=np.float64)
+    hand = hand_angle_deg(p)
+    if gesture == "go":
+        side = 90.0 if rules.go_points_to == "picture_right" else -90.0
+        return (
+            _off(index_angle_deg(p), side) > rules.go_max_tilt_deg or _off(hand, side) > rules.go_max_tilt_deg
+        )
+    return _off(hand, 0.0) > rules.max_hand_tilt_deg
+
+
+def _read_by_rules(points: np.ndarray, rules: RuleConfig) -> HandReading:
     ext = finger_extension(points, rules)
     angle = index_angle_deg(np.asarray(points, dtype=np.float64))
     scores: dict[str, float] = {}

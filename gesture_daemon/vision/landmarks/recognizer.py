@@ -32,9 +32,10 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from gesture_daemon.config import VisionConfig
+from gesture_daemon.config import ConfigError, ConfigProblem, VisionConfig
 from gesture_daemon.vision.detection import Detection, bearing_deg
 from gesture_daemon.vision.distance import focal_for_frame
+from gesture_daemon.vision.landmarks.classifier import DEFAULT_WEIGHTS, ShapeClassifier
 from gesture_daemon.vision.landmarks.gestures import RuleConfig, distance_from_landmarks_m, read_hand
 from gesture_daemon.vision.landmarks.hand import HandLandmarks, LandmarkModel
 from gesture_daemon.vision.landmarks.models import default_models_dir, model_path
@@ -78,7 +79,26 @@ def rule_config(config: VisionConfig) -> RuleConfig:
         go_max_tilt_deg=lm.go_max_tilt_deg,
         max_hand_tilt_deg=lm.max_hand_tilt_deg,
         go_points_to=lm.go_points_to,
+        decision=lm.decision,
+        min_shape_probability=lm.min_shape_probability,
     )
+
+
+def shape_classifier(config: VisionConfig, base_dir: Path | None = None) -> ShapeClassifier | None:
+    """The configured shape classifier (``None`` when the rules decide alone)."""
+    lm = config.landmarks
+    if lm.decision == "rules":
+        return None
+    path = Path(lm.shape_classifier).expanduser() if lm.shape_classifier else DEFAULT_WEIGHTS
+    if not path.is_absolute() and base_dir is not None and lm.shape_classifier:
+        path = base_dir / path
+    try:
+        return ShapeClassifier.load(path)
+    except ValueError as err:
+        problem = ConfigProblem(
+            "vision.landmarks.shape_classifier", repr(str(path)), f"a readable weights file ({err})"
+        )
+        raise ConfigError("config", [problem]) from None
 
 
 class LandmarkRecognizer:
@@ -100,6 +120,7 @@ class LandmarkRecognizer:
             track_file = model_path(f"hand_landmark_{lm.tracking_model}.tflite", folder)
             self.tracker = LandmarkModel(TfliteModel(track_file, lm.threads))
         self.rules = rule_config(config)
+        self.shapes = shape_classifier(config, base_dir)
         self._tracked: Region | None = None
         self._lost: Region | None = None
         self._lost_steps = 0
@@ -204,7 +225,7 @@ class LandmarkRecognizer:
         mirrored = self.config.landmarks.mirrored
         allowed = self.config.landmarks.hands
         for hand in hands:
-            reading = read_hand(hand.points, self.rules)
+            reading = read_hand(hand.points, self.rules, self.shapes)
             if reading.gesture == "none":
                 continue
             person = hand.person_hand(mirrored)
