@@ -131,7 +131,7 @@ async def _main(
     if args.lockstep_speed != 1.0 and not args.lockstep:
         raise UserInputError("--lockstep-speed needs --lockstep")
     if simulate:
-        from gesture_daemon.sim.camera_args import camera_from_args
+        from gesture_daemon.sim.camera_source import camera_from_args
         from gesture_daemon.sim.scenario import load_scenario
         from gesture_daemon.sim.simulator import SimPorts, Simulator
 

@@ -21,8 +21,8 @@ from typing import Any
 
 from gesture_daemon.config import Settings, load_settings
 from gesture_daemon.logs import configure_logging, get_logger
-from gesture_daemon.sim.camera_args import add_camera_arguments, camera_from_args
-from gesture_daemon.sim.camera_source import SharedCamera
+from gesture_daemon.sim.camera_args import add_camera_arguments
+from gesture_daemon.sim.camera_source import SharedCamera, camera_from_args
 from gesture_daemon.sim.scenario import Scenario, load_scenario
 from gesture_daemon.sim.simulator import SimPorts, Simulator
 

@@ -1,15 +1,13 @@
 """The ``--camera`` arguments of ``simulate`` and ``run --simulate``, without importing OpenCV.
 
-Owns: adding ``--camera``, ``--camera-fps`` and ``--camera-loop`` to a parser, and opening the camera
-they ask for (``sim.camera_source``, imported only then). Must not: read pictures itself.
+Owns: adding ``--camera``, ``--camera-fps`` and ``--camera-loop`` to a parser, and the default
+picture rate. Must not: import ``sim.camera_source`` or read pictures (opening the camera the
+arguments ask for is ``camera_source.camera_from_args``).
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
-
-if TYPE_CHECKING:
-    from gesture_daemon.sim.camera_source import SharedCamera
+from typing import Any
 
 DEFAULT_RATE_HZ = 10.0
 """Images per second shown from a folder, unless told otherwise (``camera_source`` uses it too)."""
@@ -36,12 +34,3 @@ def add_camera_arguments(parser: Any) -> None:
         action="store_true",
         help="with a file or folder: start again at the end (default: hold the last picture)",
     )
-
-
-def camera_from_args(args: Any) -> SharedCamera | None:
-    """The camera the arguments ask for, opened (a bad source is a ``UserInputError`` now), or None."""
-    if getattr(args, "camera", None) is None:
-        return None
-    from gesture_daemon.sim.camera_source import SharedCamera
-
-    return SharedCamera(args.camera, rate_hz=args.camera_fps, loop=args.camera_loop)

@@ -1,6 +1,7 @@
 """Real pictures as the simulated drone's front camera: a V4L2 device, a video file, or a folder of images.
 
-Owns: opening a camera source from the text the user gave (``open_camera_source``), reading its
+Owns: opening a camera source from the text the user gave (``open_camera_source``; from the
+``--camera`` arguments, ``camera_from_args``), reading its
 pictures, and fitting each to the drone's frame size (letterboxed: scaled to fit, the rest black,
 so a hand keeps its shape). Must not: encode video, open sockets, or know about the flight model.
 ``CameraSource.frame`` has the simulator's ``FrameSource`` signature and ignores what the scene says
@@ -314,3 +315,11 @@ class SharedCamera:
             for source in self._sources.values():
                 source.close()
             self._sources.clear()
+
+
+def camera_from_args(args: Any) -> SharedCamera | None:
+    """The camera the ``--camera`` arguments ask for, opened (a bad source is a ``UserInputError``
+    now), or None."""
+    if getattr(args, "camera", None) is None:
+        return None
+    return SharedCamera(args.camera, rate_hz=args.camera_fps, loop=args.camera_loop)

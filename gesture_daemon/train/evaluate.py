@@ -91,7 +91,8 @@ class Sample:
     transform: str = ""
     source: str = "synth"
     composite: Any = None
-    """A ``train.shrink.Composite``: the photograph shrunk onto a drone-sized frame (else ``None``)."""
+    """A ``train.shrink.Composite``: the photograph shrunk onto a drone-sized frame (else ``None``);
+    its ``apply(photo)`` makes the frame (typed ``Any`` so this module need not import ``shrink``)."""
 
     @property
     def gesture(self) -> str:
@@ -114,9 +115,7 @@ class Sample:
             raise DatasetError(f"cannot read image {self.path}")
         image = apply_transform(image, self.transform)
         if self.composite is not None:
-            from gesture_daemon.train.shrink import compose
-
-            image = compose(image, self.composite)
+            image = self.composite.apply(image)
         return image
 
 

@@ -41,6 +41,10 @@ class Composite:
     background: str  # "synth:clear:SEED", "synth:cluttered:SEED" or "photo:PATH|x,y,w,h;..."
     jpeg_quality: int = JPEG_QUALITY
 
+    def apply(self, photo: np.ndarray) -> np.ndarray:
+        """This composite frame made from ``photo`` (``compose``)."""
+        return compose(photo, self)
+
 
 def _seed(*parts: object) -> int:
     return zlib.crc32("|".join(str(p) for p in parts).encode())
