@@ -1,7 +1,8 @@
 """The operator as the simulated drone's front camera sees them, fast enough for 30 frames/s.
 
 Owns: :class:`OperatorCamera`, which caches one toned background per (lighting, background) and one
-hand sprite per (gesture, lighting, background, distance bucket), then per frame scales the sprite
+hand sprite per (gesture, lighting, background, distance bucket), both bounded (``MAX_BACKDROPS``,
+``MAX_SPRITES`` and ``MAX_SPRITE_BYTES``, least recently used out first), then per frame scales the sprite
 to the exact distance, sways it a little with time, pastes it where the operator's bearing puts
 them (``focal * tan(bearing)`` off the centre, so an operator off to the side leaves the picture at
 its edge) and adds sensor noise from a small precomputed bank. Must not: open sockets, read clocks (time is the ``t_s`` argument), or encode video
@@ -34,6 +35,14 @@ from gesture_daemon.synth.scene import BACKGROUNDS, LIGHTINGS, illumination_map
 
 BUCKET_RATIO = 1.5
 """Sprites are cached at distances ``BUCKET_RATIO ** k`` metres and rescaled in between (±22 %)."""
+MAX_SPRITES = 64
+MAX_SPRITE_BYTES = 128 * 2**20
+"""The sprite cache holds at most this many sprites and this many bytes of pixels (a 640x360
+sprite is 0.2-3 MB, all a random flight uses at one lighting and background about 30 MB; 720p
+sprites are four times that), so a long flight's memory levels off."""
+MAX_BACKDROPS = 4
+"""Toned backgrounds kept (one per lighting and background: all there are; about 12 MB each at
+640x360 with its noise bank)."""
 MIN_DISTANCE_M = 0.2
 MAX_DISTANCE_M = 8.0
 NOISE_BANK = 8
@@ -68,6 +77,10 @@ class _Sprite:
     origin: tuple[int, int]  # where the sprite's top-left was in the rendered frame
 
 
+def _nbytes(sprite: _Sprite | None) -> int:
+    return 0 if sprite is None else sprite.color.nbytes + sprite.alpha.nbytes
+
+
 class OperatorCamera:
     """Frames of an operator showing a gesture, for the simulator's video stream.
 
@@ -84,9 +97,11 @@ class OperatorCamera:
         height: int = 360,
         seed: int = 0,
         anchor: tuple[float, float] = (0.5, 0.45),
-        max_sprites: int = 64,
+        max_sprites: int = MAX_SPRITES,
         body: bool = True,
         style: str = "realistic",
+        max_sprite_bytes: int = MAX_SPRITE_BYTES,
+        max_backdrops: int = MAX_BACKDROPS,
     ) -> None:
         if width % 2 or height % 2 or width < 32 or height < 32:
             raise SceneSpecError(f"camera size must be even and at least 32x32, got {width}x{height}")
@@ -95,10 +110,13 @@ class OperatorCamera:
         self.seed = seed
         self.anchor = anchor
         self.max_sprites = max(1, max_sprites)
+        self.max_sprite_bytes = max_sprite_bytes
+        self.max_backdrops = max(1, max_backdrops)
         self.body = body
         self.style = style  # synth.hand.STYLES
-        self._backdrops: dict[tuple[str, str], _Backdrop] = {}
+        self._backdrops: OrderedDict[tuple[str, str], _Backdrop] = OrderedDict()
         self._sprites: OrderedDict[tuple[str, str, str, int], _Sprite | None] = OrderedDict()
+        self._sprite_bytes = 0
 
     # -- caches ------------------------------------------------------------------------------
 
@@ -106,6 +124,7 @@ class OperatorCamera:
         key = (lighting, background)
         bd = self._backdrops.get(key)
         if bd is not None:
+            self._backdrops.move_to_end(key)
             return bd
         spec = SceneSpec(
             "none", lighting, background, 1.0, seed=self.seed, size=(self.width, self.height), degrade=False
@@ -123,6 +142,8 @@ class OperatorCamera:
         ]
         bd = _Backdrop(image=image, noise=noise, lut=lut)
         self._backdrops[key] = bd
+        while len(self._backdrops) > self.max_backdrops:
+            self._backdrops.popitem(last=False)
         return bd
 
     @staticmethod
@@ -164,12 +185,26 @@ class OperatorCamera:
             )
             sprite = self._make_sprite(spec)
         self._sprites[key] = sprite
+        self._sprite_bytes += _nbytes(sprite)
         get_logger("synth").debug(
             "synth_sprite_rendered", gesture=gesture, lighting=lighting, background=background, bucket=bucket
         )
-        while len(self._sprites) > self.max_sprites:
-            self._sprites.popitem(last=False)
+        # least recently used out first; the sprite just made always stays
+        while len(self._sprites) > 1 and (
+            len(self._sprites) > self.max_sprites or self._sprite_bytes > self.max_sprite_bytes
+        ):
+            _, old = self._sprites.popitem(last=False)
+            self._sprite_bytes -= _nbytes(old)
         return sprite
+
+    @property
+    def cache_sizes(self) -> dict[str, int]:
+        """What the caches hold now: sprites, their bytes, backdrops."""
+        return {
+            "sprites": len(self._sprites),
+            "sprite_bytes": self._sprite_bytes,
+            "backdrops": len(self._backdrops),
+        }
 
     def _make_sprite(self, spec: SceneSpec) -> _Sprite | None:
         comp = compose_scene(spec)

@@ -82,3 +82,41 @@ def test_operator_drawn_at_their_bearing_and_leaving_at_the_edge() -> None:
         assert x - 320.0 == pytest.approx(focal * math.tan(math.radians(b)), abs=6.0), (b, x)
     assert cam.render("palm", "well_lit", "clear", 1.2, 0.0, bearing_deg=55.0).box is None
     assert cam.render("palm", "well_lit", "clear", 1.2, 0.0, bearing_deg=-55.0).box is None
+
+
+def _cached_bytes(cam: OperatorCamera) -> int:
+    return sum(0 if s is None else s.color.nbytes + s.alpha.nbytes for s in cam._sprites.values())
+
+
+def test_the_sprite_cache_keeps_its_bounds_and_evicts_the_least_recently_used() -> None:
+    budget = 2 * 2**20
+    cam = OperatorCamera(seed=5, max_sprites=3, max_sprite_bytes=budget)
+    fresh = OperatorCamera(seed=5)
+    shown = [("palm", 0.6), ("palm", 1.5), ("fist", 1.5), ("fist", 3.3), ("go", 2.2), ("palm", 1.5)]
+    for gesture, d in shown:
+        frame = cam.frame(gesture, "well_lit", "clear", d, 0.4)
+        sizes = cam.cache_sizes
+        assert sizes["sprite_bytes"] == _cached_bytes(cam)  # the running count is right
+        assert sizes["sprites"] <= 3
+        assert sizes["sprite_bytes"] <= budget or sizes["sprites"] == 1
+        newest = next(reversed(cam._sprites))
+        assert newest == (gesture, "well_lit", "clear", cam._bucket(d))
+        # an evicted sprite drawn again is the same picture
+        assert (frame == fresh.frame(gesture, "well_lit", "clear", d, 0.4)).all()
+    assert ("palm", "well_lit", "clear", cam._bucket(0.6)) not in cam._sprites  # the oldest went first
+    assert len(fresh._sprites) == 5  # the default bounds hold them all
+
+
+def test_the_backdrop_cache_keeps_its_bound() -> None:
+    cam = OperatorCamera(seed=6, max_backdrops=2)
+    fresh = OperatorCamera(seed=6)
+    for lighting, background in (
+        ("well_lit", "clear"),
+        ("dim", "clear"),
+        ("dim", "cluttered"),
+        ("well_lit", "clear"),
+    ):
+        frame = cam.frame("none", lighting, background, 1.0, 0.0)
+        assert cam.cache_sizes["backdrops"] <= 2
+        assert (frame == fresh.frame("none", lighting, background, 1.0, 0.0)).all()
+    assert list(cam._backdrops) == [("dim", "cluttered"), ("well_lit", "clear")]
