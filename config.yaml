@@ -198,6 +198,8 @@ control:
   cooldown_s: 2.0
   # Hover this soon after a motion gesture is released or lost, in s. Default: 0.2.
   release_hover_s: 0.2
+  # A held gesture may go unseen this long without ending its hold (a blink of the tracker; 0 = off), in s. Below `watchdog.operator_lost_s`; motion still hovers after `release_hover_s`. Default: 0.3.
+  hold_gap_s: 0.3
   # PCMD magnitude for left/right/forward/back, fraction of the limits. Default: 0.15.
   motion_speed: 0.15
   # Distance the `standoff` command holds from the operator, in metres. Default: 1.2.

@@ -385,6 +385,15 @@ class ControlConfig(_Model):
     release_hover_s: float = Field(
         0.2, gt=0, le=1.0, description="Hover this soon after a motion gesture is released or lost, in s."
     )
+    hold_gap_s: float = Field(
+        0.3,
+        ge=0,
+        le=1.0,
+        description=(
+            "A held gesture may go unseen this long without ending its hold (a blink of the tracker; "
+            "0 = off), in s. Below `watchdog.operator_lost_s`; motion still hovers after `release_hover_s`."
+        ),
+    )
     motion_speed: float = Field(
         0.15, gt=0, le=1.0, description="PCMD magnitude for left/right/forward/back, fraction of the limits."
     )
@@ -651,6 +660,15 @@ class Settings(_Model):
     simulator: SimulatorConfig = Field(default_factory=SimulatorConfig, description="Simulator.")
     console: ConsoleConfig = Field(default_factory=ConsoleConfig, description="Operator console.")
     record: RecordConfig = Field(default_factory=RecordConfig, description="Flight recorder.")
+
+    @model_validator(mode="after")
+    def _hold_gap_below_lost(self) -> Settings:
+        if self.control.hold_gap_s >= self.watchdog.operator_lost_s:
+            raise ValueError(
+                f"control.hold_gap_s ({self.control.hold_gap_s}) must be below "
+                f"watchdog.operator_lost_s ({self.watchdog.operator_lost_s})"
+            )
+        return self
 
 
 @dataclass(frozen=True)

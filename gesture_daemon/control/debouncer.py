@@ -15,6 +15,15 @@ survives the odd missed frame) and no other gesture reaches K. When several gest
 (possible only when K <= N/2) the current stable one is kept; otherwise the one with the most counts
 wins, ties going to the most recently seen.
 
+Holds that survive a blink (``hold_gap_s``). The tracker and the search lose a real hand for a few
+frames now and then. When a stable gesture G falls below R only through results that count for no
+gesture (no hand, low score, implausible distance, a pose that is none of the five), G stays stable
+in a *gap* for up to ``hold_gap_s`` after its newest sighting: same episode, same onset, so its hold
+timer runs on. A result that counts for G closes the gap (bridged). A result that counts for any
+other gesture while G is below R ends G at once. ``hold_gap_s`` 0 is the plain R-of-N rule. The
+debouncer does not decide what a gap means for commands: the pilot hovers a motion
+``control.release_hover_s`` after the newest sighting, gap or not.
+
 Each stable gesture is an *episode* with an ``onset_s`` (the time of the result that made it stable),
 a ``last_seen_s`` (the newest result that counted for it) and an ``episode`` number that grows by one
 at every onset. Hold times are measured from ``onset_s``. A gesture that goes away and comes back is
@@ -27,7 +36,10 @@ Transitions (``lost_after_s`` is ``watchdog.operator_lost_s``):
 | none   | a result makes gesture G count K of N                     | G           | recognized |
 | G      | a result keeps G at R or more, no other gesture at K      | G           | (none)     |
 | G      | another gesture H reaches K (G below K)                   | H           | released G, recognized H |
-| G      | a result drops G below R and nothing reaches K            | none        | released   |
+| G      | a result counting for no gesture drops G below R, G seen within ``hold_gap_s`` | G | gap started |
+| G (gap)| a result counts for G                                     | G           | gap bridged |
+| G (gap)| ``now - last_seen_s >= hold_gap_s``                        | none        | released (gap_expired) |
+| G      | a result drops G below R otherwise (another gesture counted, or no gap allowed) | (K rule) | released (other_gesture / faded) |
 | G      | ``now - last_seen_s >= lost_after_s`` (no sighting)        | none        | lost; window emptied |
 | any    | a result arrives ``lost_after_s`` or more after the previous one | (as above) | window emptied first |
 
@@ -67,9 +79,10 @@ class StableGesture:
 
 @dataclass(frozen=True)
 class GestureChange:
-    """A change of the stable gesture: ``recognized``, ``released`` (replaced or faded) or ``lost``."""
+    """A change of the stable gesture: ``recognized``, ``released`` (see ``reason``), ``lost``, or a
+    gap in its sightings that the hold survives (``gap_started``, ``gap_bridged``)."""
 
-    kind: Literal["recognized", "released", "lost"]
+    kind: Literal["recognized", "released", "lost", "gap_started", "gap_bridged"]
     gesture: str
     time_s: float
     held_s: float
@@ -77,6 +90,11 @@ class GestureChange:
     score: float | None = None
     distance_m: float | None = None
     bearing_deg: float | None = None
+    reason: str | None = None
+    """Why a release happened: ``replaced`` (another gesture reached K), ``other_gesture`` (another
+    gesture counted while G was below R), ``faded`` (G fell below R, no gap allowed), ``gap_expired``."""
+    gap_s: float | None = None
+    """For ``gap_bridged``: how long G went unseen."""
 
 
 @dataclass(frozen=True)
@@ -101,12 +119,14 @@ class Debouncer:
         max_distance_m: float,
         lost_after_s: float,
         release_k: int | None = None,
+        hold_gap_s: float = 0.0,
     ) -> None:
         self._window: deque[_Entry] = deque(maxlen=n)
         self._stable: StableGesture | None = None
         self._episode = 0
         self._last_result_s: float | None = None
         self._last_counted: tuple[float, float | None] | None = None
+        self._in_gap = False
         self.counted = 0
         """Results that counted for a gesture."""
         self.not_counted: dict[str, int] = {"no_hand": 0, "unknown_gesture": 0, "low_score": 0, "distance": 0}
@@ -119,6 +139,7 @@ class Debouncer:
             max_distance_m=max_distance_m,
             lost_after_s=lost_after_s,
             release_k=release_k,
+            hold_gap_s=hold_gap_s,
         )
 
     def configure(
@@ -131,16 +152,21 @@ class Debouncer:
         max_distance_m: float,
         lost_after_s: float,
         release_k: int | None = None,
+        hold_gap_s: float = 0.0,
     ) -> None:
         """Replace the thresholds (SIGHUP). The newest ``n`` results and the stable gesture are kept.
 
-        ``release_k`` (default ``k``: no hysteresis) is how many of the N a stable gesture needs to stay.
+        ``release_k`` (default ``k``: no hysteresis) is how many of the N a stable gesture needs to stay;
+        ``hold_gap_s`` (default 0: none) how long it may go unseen below R (below ``lost_after_s``).
         """
         if not 1 <= k <= n:
             raise ValueError(f"need 1 <= k <= n, got k={k} n={n}")
         release_k = k if release_k is None else release_k
         if not 1 <= release_k <= k:
             raise ValueError(f"need 1 <= release_k <= k, got release_k={release_k} k={k}")
+        if not 0.0 <= hold_gap_s < lost_after_s:
+            raise ValueError(f"need 0 <= hold_gap_s < lost_after_s, got {hold_gap_s} and {lost_after_s}")
+        self.hold_gap_s = hold_gap_s
         self.release_k = release_k
         self.k = k
         self.n = n
@@ -210,16 +236,36 @@ class Debouncer:
 
         current = self._stable
         others = [g for g in qualified if current is None or g != current.gesture]
-        if current is not None and counts.get(current.gesture, 0) >= self.release_k and not others:
-            if counted == current.gesture:
+        if current is not None and not others:
+            kept = counts.get(current.gesture, 0) >= self.release_k
+            if counted == current.gesture and (kept or self._in_gap):
+                if self._in_gap:
+                    self._in_gap = False
+                    changes.append(self._gap_change("gap_bridged", current, now))
                 self._stable = StableGesture(current.gesture, current.onset_s, now, current.episode)
-            return changes
+                return changes
+            if kept:
+                return changes
+            if counted is None and now - current.last_seen_s < self.hold_gap_s - TIME_EPS_S:
+                if not self._in_gap:
+                    self._in_gap = True
+                    changes.append(self._gap_change("gap_started", current, now))
+                return changes
         winner: str | None = None
         if qualified:
             winner = max(qualified, key=lambda g: (counts[g], last_index[g]))
         if current is not None:
+            if others:
+                reason = "replaced"
+            elif counted is not None and counted != current.gesture:
+                reason = "other_gesture"
+            else:
+                reason = "gap_expired" if self._in_gap else "faded"
+            self._in_gap = False
             changes.append(
-                GestureChange("released", current.gesture, now, current.held_s(now), current.episode)
+                GestureChange(
+                    "released", current.gesture, now, current.held_s(now), current.episode, reason=reason
+                )
             )
             self._stable = None
         if winner is not None:
@@ -241,13 +287,42 @@ class Debouncer:
         return changes
 
     def expire(self, now: float) -> list[GestureChange]:
-        """Drop the stable gesture when it has not been seen for ``lost_after_s``."""
+        """Drop the stable gesture when it has not been seen for ``lost_after_s`` (lost), or when its
+        gap has lasted ``hold_gap_s`` (released)."""
         current = self._stable
-        if current is None or now - current.last_seen_s < self.lost_after_s - TIME_EPS_S:
+        if current is None:
             return []
-        self._stable = None
-        self._window.clear()
-        return [GestureChange("lost", current.gesture, now, current.held_s(now), current.episode)]
+        unseen = now - current.last_seen_s
+        if unseen >= self.lost_after_s - TIME_EPS_S:
+            self._stable = None
+            self._in_gap = False
+            self._window.clear()
+            return [GestureChange("lost", current.gesture, now, current.held_s(now), current.episode)]
+        if self._in_gap and unseen >= self.hold_gap_s - TIME_EPS_S:
+            self._stable = None
+            self._in_gap = False
+            return [
+                GestureChange(
+                    "released",
+                    current.gesture,
+                    now,
+                    current.held_s(now),
+                    current.episode,
+                    reason="gap_expired",
+                )
+            ]
+        return []
+
+    @property
+    def in_gap(self) -> bool:
+        """The stable gesture is held through a gap in its sightings (see ``hold_gap_s``)."""
+        return self._in_gap
+
+    def _gap_change(
+        self, kind: Literal["gap_started", "gap_bridged"], g: StableGesture, now: float
+    ) -> GestureChange:
+        gap = round(now - g.last_seen_s, 4) if kind == "gap_bridged" else None
+        return GestureChange(kind, g.gesture, now, g.held_s(now), g.episode, gap_s=gap)
 
     def absent_gestures(self) -> frozenset[str]:
         """Gestures the window shows as absent: it is full (N fresh results) and they count fewer than

@@ -41,6 +41,12 @@ Operator commands (one *episode* = one continuous stable gesture, see ``debounce
 | hover             | phase TAKING_OFF or FLYING                                           | no motion (PCMD flag 0) |
 | left/right/forward/back/standoff | phase FLYING in a steady state, no failsafe above NONE, armed, gesture seen within ``release_hover_s`` | PCMD at ``motion_speed`` |
 
+Gaps (``control.hold_gap_s``, see ``debouncer``). An episode may go unseen for up to ``hold_gap_s``
+without ending, so a take-off, land or picture hold survives a blink of the tracker. Nothing acts on
+a hand out of sight, though: every binding but hover needs the gesture seen within
+``release_hover_s`` on the tick it applies (a motion hovers, a discrete command whose hold has run
+out waits for the hand to be seen again, within the gap). A different gesture ends the episode at once.
+
 A discrete command (takeoff, land, picture) is decided once per episode: accepted or refused, it is
 not retried until the gesture is released and shown again. An episode that began under the other
 table (palm held from the ground through take-off) fires no discrete binding of the new table. The cooldown (``cooldown_s`` after any
@@ -176,6 +182,7 @@ class Pilot:
             max_distance_m=c.max_distance_m,
             lost_after_s=settings.watchdog.operator_lost_s,
             release_k=c.debounce_release_k,
+            hold_gap_s=c.hold_gap_s,
         )
         self._watchdog = Watchdog(settings.watchdog, c)
         self._flight = FlightMachine(c.takeoff_timeout_s)
@@ -299,6 +306,16 @@ class Pilot:
                     bearing_deg=None if ch.bearing_deg is None else round(ch.bearing_deg, 1),
                 )
                 continue
+            if ch.kind in ("gap_started", "gap_bridged"):
+                self._log(
+                    "gesture_" + ch.kind,
+                    ch.time_s,
+                    gesture=ch.gesture,
+                    episode=ch.episode,
+                    held_s=round(ch.held_s, 3),
+                    gap_s=ch.gap_s,
+                )
+                continue
             seen = self._debouncer.last_counted
             bearing = None if seen is None or seen[1] is None else round(seen[1], 1)
             if ch.kind == "released":
@@ -308,6 +325,7 @@ class Pilot:
                     gesture=ch.gesture,
                     held_s=round(ch.held_s, 3),
                     bearing_deg=bearing,
+                    reason=ch.reason,
                 )
             else:
                 self._log(
@@ -320,8 +338,8 @@ class Pilot:
                 self._disarm(ch.time_s, "operator_lost")
 
     def _armed(self, stable: StableGesture | None) -> bool:
-        # While G is stable it counts K or more, so G can only be in the absent set if it was seen
-        # absent after the disarm and before this episode's onset.
+        # A stable gesture is never added to the absent set (``_on_result``), so G can only be in it if
+        # it was seen absent after the disarm and before this episode's onset.
         return stable is not None and stable.gesture in self._absent_since_disarm
 
     # ----------------------------------------------------------------- feed
@@ -382,7 +400,13 @@ class Pilot:
         self._gesture_logs(
             self._debouncer.add(result.gesture, result.score, result.distance_m, now, result.bearing_deg)
         )
-        self._absent_since_disarm |= self._debouncer.absent_gestures()
+        absent = self._debouncer.absent_gestures()
+        stable = self._debouncer.stable
+        if stable is not None:
+            # A stable gesture below K (hysteresis, a gap) is not absent: it has not been released,
+            # and must not arm itself by dipping.
+            absent = absent - {stable.gesture}
+        self._absent_since_disarm |= absent
 
     def _on_operator(self, request: OperatorRequest, now: float) -> None:
         if request.command not in OPERATOR_COMMANDS:
@@ -451,6 +475,7 @@ class Pilot:
             max_distance_m=c.max_distance_m,
             lost_after_s=s.watchdog.operator_lost_s,
             release_k=c.debounce_release_k,
+            hold_gap_s=c.hold_gap_s,
         )
         self._watchdog.configure(s.watchdog, c)
         self._yaw.configure(YawParams.from_settings(s))
@@ -678,9 +703,12 @@ class Pilot:
             self._say_once(cmd, "landing_latched", now, stable)
             return None, None
 
+        unseen = now - stable.last_seen_s >= self.settings.control.release_hover_s - TIME_EPS_S
         if cmd in DISCRETE_COMMANDS:
             if cmd in self._episode_done:
                 return None, None
+            if unseen:
+                return None, None  # in a gap: the hold runs on, but it fires only on a hand in sight
             self._episode_done.add(cmd)
             refusal = self._discrete_refusal(cmd, now, verdict)
             if refusal is not None:
@@ -697,8 +725,8 @@ class Pilot:
 
         if cmd not in MOTION_COMMANDS:  # every Command is discrete, hover or motion
             raise InternalError(f"unhandled command {cmd!r}")
-        if now - stable.last_seen_s >= self.settings.control.release_hover_s - TIME_EPS_S:
-            return None, None  # released or out of sight: hover
+        if unseen:
+            return None, None  # released, out of sight or in a gap: hover
         refusal = self._motion_refusal(verdict, stable)
         if refusal is not None:
             self._say_once(cmd, refusal, now, stable, rules=list(verdict.active))
