@@ -8,17 +8,19 @@ Footage: held-out hands-real photographs (fist, palm, two fingers) shrunk onto 6
 hand is 135, 67 or 45 px tall (``train.shrink``), each held for ``SEGMENT`` frames while drifting a
 few pixels per frame, with an empty room between segments, so tracking, losing the hand and the
 search all happen. Variants: each backend's ``recognize`` (the daemon's path) with one worker, and
-two recognizers in two threads taking alternate frames (the classifier pool's layout; the figure is
-throughput). ``first find``: for each 45 px segment, the frames from the hand's appearance to its
+the daemon's classifier pool with two thread workers (a tracked hand's frames go to one worker,
+``vision.lanes``; frames/s is throughput, the latencies are per classification). ``first find``: for each 45 px segment, the frames from the hand's appearance to its
 first right answer with one worker, and the processing time that took.
 """
 
 from __future__ import annotations
 
 import argparse
+import asyncio
+import contextlib
 import statistics
-import threading
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -29,6 +31,7 @@ from gesture_daemon.config import VisionConfig
 from gesture_daemon.train.evaluate import load_dataset
 from gesture_daemon.train.shrink import Composite, background_image, compose, held_out
 from gesture_daemon.vision.backends import make_recognizer
+from gesture_daemon.vision.pipeline import Classified, ClassifierPool, FrameQueue
 
 ROOT = Path(__file__).resolve().parents[1]
 HOLDOUT = ("1528664299.56", "16", "26", "96")
@@ -96,38 +99,55 @@ def one_worker(rec: Any, frames: list[tuple[np.ndarray, str, int]]) -> dict[str,
     }
 
 
+@dataclass
+class _Frame:
+    image: np.ndarray
+    frame_number: int
+    arrival_s: float
+
+
 def two_workers(make: Any, frames: list[tuple[np.ndarray, str, int]]) -> dict[str, Any]:
-    recs = [make(), make()]
-    lat: list[list[float]] = [[], []]
-    tracked: list[list[float]] = [[], []]
-    right = [0, 0]
+    """The daemon's classifier pool with two thread workers (``vision.lanes``: a tracked hand's
+    frames go to one worker). Every frame is classified: the next goes in once the pool took the last."""
+    got: dict[int, Any] = {}
+    lat: list[float] = []
+    tracked: list[float] = []
 
-    def work(k: int) -> None:
-        for image, truth, _px in frames[k::2]:
-            was_tracking = bool(getattr(recs[k], "tracking", False))
-            t0 = time.perf_counter()
-            d = recs[k].recognize(image)
-            lat[k].append(time.perf_counter() - t0)
-            if was_tracking:
-                tracked[k].append(lat[k][-1])
-            right[k] += ("none" if d is None else d.gesture) == truth
+    def on_result(c: Classified) -> None:
+        got[c.frame_number] = c.detection
+        lat.append(c.finished_s - c.started_s)
 
-    t0 = time.perf_counter()
-    threads = [threading.Thread(target=work, args=(k,)) for k in range(2)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    wall = time.perf_counter() - t0
-    all_lat = sorted(lat[0] + lat[1])
-    all_tracked = sorted(tracked[0] + tracked[1])
+    async def feed() -> float:
+        queue = FrameQueue(1)
+        pool = ClassifierPool(queue, make, on_result, workers=2, max_age_s=1e9)
+        runner = asyncio.create_task(pool.run())
+        t0 = time.perf_counter()
+        for i, (image, _truth, _px) in enumerate(frames):
+            if pool.lanes.lane is not None:
+                tracked.append(i)
+            queue.put(_Frame(image, i, time.monotonic()))
+            while len(queue):
+                await asyncio.sleep(0.001)
+        while len(got) < len(frames):
+            await asyncio.sleep(0.002)
+        wall = time.perf_counter() - t0
+        runner.cancel()
+        with contextlib.suppress(asyncio.CancelledError):
+            await runner
+        return wall
+
+    wall = asyncio.run(feed())
+    right = sum(
+        ("none" if got[i] is None else got[i].gesture) == truth for i, (_im, truth, _px) in enumerate(frames)
+    )
+    all_lat = sorted(lat)
     return {
-        "tracking_frames": len(all_tracked),
-        "tracking_p95_ms": 1000 * all_tracked[int(0.95 * (len(all_tracked) - 1))] if all_tracked else None,
+        "tracking_frames": len(tracked),
+        "tracking_p95_ms": None,
         "fps": len(frames) / wall,
         "p50_ms": 1000 * all_lat[len(all_lat) // 2],
         "p95_ms": 1000 * all_lat[int(0.95 * (len(all_lat) - 1))],
-        "accuracy": sum(right) / len(frames),
+        "accuracy": right / len(frames),
     }
 
 

@@ -53,8 +53,12 @@ class Recognizer(Protocol):
 
     ``recognize`` is the video path (tracking across consecutive frames, the search spread over
     frames); ``recognize_full`` treats the frame as a still (no memory of earlier frames);
-    ``reset`` forgets any tracked hand.
+    ``reset`` forgets any tracked hand; ``tracking`` says whether one is tracked (the classifier pool
+    sends a tracked hand's frames to its worker, ``vision.lanes``).
     """
+
+    @property
+    def tracking(self) -> bool: ...
 
     def recognize(self, frame: np.ndarray) -> Detection | None: ...
 

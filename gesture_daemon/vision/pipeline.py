@@ -1,15 +1,18 @@
 """The frame pipeline between the decoder and the control layer.
 
 Owns: the bounded frame queue (the newest frame wins; older ones are dropped and counted), the
-classifier worker pool (threads or processes, one recognizer per worker), the age gate (a frame
-older than the configured age is never classified or acted on), and putting results back in frame
-order. Must not: know about the drone, the flight state or sockets.
+classifier worker pool (threads or processes, one recognizer and one executor per worker), handing
+each frame to a worker (``vision.lanes``: the tracked hand's frames go to one worker), the age gate
+(a frame older than the configured age is never classified or acted on), and putting results back
+in frame order. Must not: know about the drone, the flight state or sockets.
 
-Theory of operation: the decoder calls ``FrameQueue.put`` for every picture; each of N worker tasks
-takes the newest frame, drops it if it is already too old, and runs the recognizer in an executor so
-that the event loop (and the 30 Hz command loop on it) never waits for OpenCV. Results go through a
-``ReorderBuffer``: one is released only when no older frame is still being classified, and a result
-older than one already released is discarded, so the control layer sees frame numbers only rise.
+Theory of operation: the decoder calls ``FrameQueue.put`` for every picture. A dispatcher waits for
+a worker the ``TrackLane`` allows (the lane's worker while a hand is tracked, else any free one),
+takes the newest frame, drops it if it is already too old, and runs that worker's recognizer in its
+own executor so that the event loop (and the 30 Hz command loop on it) never waits for OpenCV.
+Results go through a ``ReorderBuffer``: one is released only when no older frame is still being
+classified, and a result older than one already released is discarded, so the control layer sees
+frame numbers only rise.
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from gesture_daemon.logs import get_logger
+from gesture_daemon.vision.lanes import TrackLane
 
 
 class FrameLike(Protocol):
@@ -136,14 +140,26 @@ class ReorderBuffer:
 _thread_local = threading.local()
 _process_recognizer: Any = None
 
+Job = tuple[float, Any, float, bool]
+"""A worker's answer: (started, detection, finished, whether its recognizer now tracks a hand)."""
 
-def _run_in_thread(factory: Callable[[], RecognizerLike], image: np.ndarray) -> tuple[float, Any, float]:
+
+def _run(recognizer: RecognizerLike, image: np.ndarray, forget: bool) -> Job:
+    if forget:
+        reset = getattr(recognizer, "reset", None)
+        if reset is not None:
+            reset()
+    started = time.monotonic()
+    detection = recognizer.recognize(image)
+    return started, detection, time.monotonic(), bool(getattr(recognizer, "tracking", False))
+
+
+def _run_in_thread(factory: Callable[[], RecognizerLike], image: np.ndarray, forget: bool) -> Job:
     recognizer = getattr(_thread_local, "recognizer", None)
     if recognizer is None:
         recognizer = factory()
         _thread_local.recognizer = recognizer
-    started = time.monotonic()
-    return started, recognizer.recognize(image), time.monotonic()
+    return _run(recognizer, image, forget)
 
 
 def _process_init(factory: Callable[[], RecognizerLike]) -> None:
@@ -151,10 +167,8 @@ def _process_init(factory: Callable[[], RecognizerLike]) -> None:
     _process_recognizer = factory()
 
 
-def _run_in_process(image: np.ndarray) -> tuple[float, Any, float]:
-    started = time.monotonic()
-    result = _process_recognizer.recognize(image)
-    return started, result, time.monotonic()
+def _run_in_process(image: np.ndarray, forget: bool) -> Job:
+    return _run(_process_recognizer, image, forget)
 
 
 @dataclass
@@ -168,10 +182,12 @@ class PoolStats:
 
 
 class ClassifierPool:
-    """N workers taking the newest frame from a ``FrameQueue`` and classifying it off the event loop.
+    """N workers classifying the newest frames of a ``FrameQueue`` off the event loop.
 
     ``factory`` builds one recognizer per worker (it must be picklable for ``kind="process"``).
     ``on_result`` receives results in frame order. ``clock`` must be the clock of ``arrival_s``.
+    Each worker has its own single-thread (or single-process) executor, so a recognizer's memory (the
+    tracked hand) belongs to one worker and the ``TrackLane`` can send the tracked hand's frames to it.
     """
 
     def __init__(
@@ -193,24 +209,30 @@ class ClassifierPool:
         self._max_age_s = max_age_s
         self._clock = clock
         self._reorder = ReorderBuffer()
+        self.lanes = TrackLane(workers)
         self.stats = PoolStats()
         self.last_result_s: float | None = None
         self._busy: dict[int, float] = {}
+        self._free: set[int] = set(range(workers))
+        self._changed = asyncio.Event()
         self._log = get_logger("classifier_pool")
-        self._executor: concurrent.futures.Executor
-        if kind == "process":
-            # spawn, not fork: the daemon has threads (decoder, classifiers, encoder) that a fork would
-            # copy mid-lock
-            self._executor = concurrent.futures.ProcessPoolExecutor(
-                max_workers=workers,
-                initializer=_process_init,
-                initargs=(factory,),
-                mp_context=multiprocessing.get_context("spawn"),
-            )
-        else:
-            self._executor = concurrent.futures.ThreadPoolExecutor(
-                max_workers=workers, thread_name_prefix="classifier"
-            )
+        self._executors: list[concurrent.futures.Executor] = []
+        for i in range(workers):
+            if kind == "process":
+                # spawn, not fork: the daemon has threads (decoder, classifiers, encoder) that a fork
+                # would copy mid-lock
+                self._executors.append(
+                    concurrent.futures.ProcessPoolExecutor(
+                        max_workers=1,
+                        initializer=_process_init,
+                        initargs=(factory,),
+                        mp_context=multiprocessing.get_context("spawn"),
+                    )
+                )
+            else:
+                self._executors.append(
+                    concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix=f"classifier-{i}")
+                )
 
     def oldest_in_flight_s(self) -> float | None:
         """Clock time at which the longest-running classification began (None when idle)."""
@@ -225,43 +247,65 @@ class ClassifierPool:
         """Run the workers until cancelled."""
         try:
             async with asyncio.TaskGroup() as tg:
-                for i in range(self._workers):
-                    tg.create_task(self._worker(i), name=f"classifier-{i}")
+                tg.create_task(self._dispatch(tg), name="classifier-dispatch")
         finally:
-            self._executor.shutdown(wait=False, cancel_futures=True)
+            for executor in self._executors:
+                executor.shutdown(wait=False, cancel_futures=True)
 
-    async def _worker(self, index: int) -> None:
-        loop = asyncio.get_running_loop()
+    async def _worker_allowed(self) -> int:
         while True:
+            worker = self.lanes.choose(self._free)
+            if worker is not None:
+                return worker
+            self._changed.clear()
+            await self._changed.wait()
+
+    async def _dispatch(self, tg: asyncio.TaskGroup) -> None:
+        while True:
+            await self._worker_allowed()
             frame = await self._queue.get()
+            # The lane may have changed while waiting for the frame: ask again (at once, unless the
+            # lane's worker is still busy; then a newer frame that came meanwhile wins).
+            worker = await self._worker_allowed()
+            if len(self._queue):
+                self._queue.dropped += 1
+                frame = await self._queue.get()
             age = self._clock() - frame.arrival_s
             if age > self._max_age_s:
                 self.stats.stale_dropped += 1
                 continue
+            self._free.discard(worker)
             self._reorder.started(frame.frame_number)
-            self._busy[index] = self._clock()
-            try:
-                if self._kind == "process":
-                    started, detection, finished = await loop.run_in_executor(
-                        self._executor, _run_in_process, frame.image
-                    )
-                else:
-                    started, detection, finished = await loop.run_in_executor(
-                        self._executor, _run_in_thread, self._factory, frame.image
-                    )
-            except Exception as err:  # a recognizer failure must not kill the pipeline
-                self.stats.errors += 1
-                self._log.error("classifier_error", frame_number=frame.frame_number, error=repr(err))
-                ready = self._reorder.abandoned(frame.frame_number)
+            self._busy[worker] = self._clock()
+            forget = self.lanes.started(worker)
+            tg.create_task(self._classify(worker, frame, forget), name=f"classifier-{worker}")
+
+    async def _classify(self, worker: int, frame: FrameLike, forget: bool) -> None:
+        loop = asyncio.get_running_loop()
+        executor = self._executors[worker]
+        try:
+            if self._kind == "process":
+                job = await loop.run_in_executor(executor, _run_in_process, frame.image, forget)
             else:
-                result = Classified(frame.frame_number, frame.arrival_s, started, finished, detection)
-                self.stats.classified += 1
-                self.stats.latencies_s.append(self._clock() - frame.arrival_s)  # arrival is on our clock
-                ready = self._reorder.finished(result)
-            finally:
-                self._busy.pop(index, None)
-            for item in ready:
-                self.last_result_s = self._clock()
-                out = self._on_result(item)
-                if out is not None:
-                    await out
+                job = await loop.run_in_executor(executor, _run_in_thread, self._factory, frame.image, forget)
+        except Exception as err:  # a recognizer failure must not kill the pipeline
+            self.stats.errors += 1
+            self.lanes.failed(worker)
+            self._log.error("classifier_error", frame_number=frame.frame_number, error=repr(err))
+            ready = self._reorder.abandoned(frame.frame_number)
+        else:
+            started, detection, finished, tracking = job
+            self.lanes.finished(worker, tracking)
+            result = Classified(frame.frame_number, frame.arrival_s, started, finished, detection)
+            self.stats.classified += 1
+            self.stats.latencies_s.append(self._clock() - frame.arrival_s)  # arrival is on our clock
+            ready = self._reorder.finished(result)
+        finally:
+            self._busy.pop(worker, None)
+            self._free.add(worker)
+            self._changed.set()
+        for item in ready:
+            self.last_result_s = self._clock()
+            out = self._on_result(item)
+            if out is not None:
+                await out

@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -151,3 +152,74 @@ async def test_process_pool_classifies_in_worker_processes() -> None:
     with pytest.raises(asyncio.CancelledError):
         await runner
     assert [r.detection for r in results] == [9]
+
+
+class Tracker:
+    """Tracks a 'hand' on frames whose value is odd, and logs (recognizer id, frame, tracking)."""
+
+    log: list[tuple[int, int, bool]] = []  # noqa: RUF012 - shared by the pool's recognizers
+    resets: list[int] = []  # noqa: RUF012
+    gate = threading.Event()
+
+    def __init__(self) -> None:
+        self.tracking = False
+
+    def reset(self) -> None:
+        self.tracking = False
+        self.resets.append(id(self))
+
+    def recognize(self, frame: np.ndarray) -> int:
+        value = int(frame[0, 0])
+        if value == 0:
+            self.gate.wait(10)  # frame 0 holds its worker busy until the test lets it go
+        self.tracking = value % 2 == 1
+        self.log.append((id(self), value, self.tracking))
+        return value
+
+
+def _valued(n: int, value: int) -> Frame:
+    return Frame(np.full((4, 4), value, np.uint8), n, time.monotonic())
+
+
+async def _until(pred: Callable[[], bool], what: str) -> None:
+    for _ in range(2000):
+        if pred():
+            return
+        await asyncio.sleep(0.005)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+async def test_pool_sends_the_tracked_hands_frames_to_one_worker_in_order() -> None:
+    Tracker.log.clear()
+    Tracker.resets.clear()
+    Tracker.gate.clear()
+    q = FrameQueue(1)
+    results: list[Classified] = []
+    pool = ClassifierPool(q, Tracker, results.append, workers=2, max_age_s=30.0)
+    runner = asyncio.create_task(pool.run())
+    try:
+        q.put(_frame(0))  # worker 0 is kept busy with an empty frame
+        await _until(lambda: pool.oldest_in_flight_s() is not None, "frame 0 to start")
+        for n, value in enumerate([1, 3, 5, 7, 9], start=1):  # a hand, tracked
+            q.put(_valued(n, value))
+            await _until(lambda n=n: len(Tracker.log) == n, f"frame {n}")
+        Tracker.gate.set()  # worker 0 is free now; the hand's frames must stay on the tracker's worker
+        await _until(lambda: len(Tracker.log) == 6, "frame 0 to finish")
+        for n, value in enumerate([11, 13, 2, 4], start=6):  # tracked, tracked, lost, a search
+            q.put(_valued(n, value))
+            await _until(lambda n=n: len(Tracker.log) == n + 1, f"frame {n}")
+        await _until(lambda: len(results) == 10, "every result")
+    finally:
+        runner.cancel()
+        with pytest.raises(asyncio.CancelledError):
+            await runner
+    hand = [(rec, value) for rec, value, _t in Tracker.log if value % 2 == 1]
+    assert len({rec for rec, _v in hand}) == 1  # one recognizer tracked the hand
+    assert [v for _r, v in hand] == [1, 3, 5, 7, 9, 11, 13]  # in frame order
+    (empty_rec,) = {rec for rec, value, _t in Tracker.log if value == 0}
+    assert empty_rec != hand[0][0]
+    # the search after the loss goes to the free worker, which forgot its stale track first
+    assert Tracker.log[-1][:2] == (empty_rec, 4)
+    assert Tracker.resets == [empty_rec]
+    assert [r.frame_number for r in results] == list(range(10))
+    assert pool.lanes.lanes_started == 1 and pool.lanes.lane is None

@@ -344,6 +344,11 @@ class Recognizer:
         """Per gesture: window, stages, weak classifiers, last-stage threshold."""
         return {c.gesture: c.info for c in self._cascades}
 
+    @property
+    def tracking(self) -> bool:
+        """Whether the next frame searches around a last detection (``vision.tracking``)."""
+        return self.config.tracking and self._last is not None
+
     def reset(self) -> None:
         """Forget the last detection and start the next sweep from its first slice."""
         self._last = None
