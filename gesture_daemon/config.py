@@ -332,6 +332,13 @@ class VisionConfig(_Model):
     worker_kind: Literal["thread", "process"] = Field(
         "thread", description="Classifier workers as threads (OpenCV releases the GIL) or processes."
     )
+    search_fan_out: bool = Field(
+        True,
+        description=(
+            "While no hand is tracked, give each frame to every free thread worker, each searching "
+            "another view (two views per frame on two cores)."
+        ),
+    )
     camera: CameraConfig = Field(default_factory=CameraConfig, description="Front camera model.")
     landmarks: LandmarksConfig = Field(default_factory=LandmarksConfig, description="The landmark backend.")
 

@@ -682,6 +682,7 @@ class Daemon:
             kind=self.settings.vision.worker_kind,
             max_age_s=self.settings.video.max_frame_age_s,
             clock=self._clock,
+            fan_out=self.settings.vision.search_fan_out,
         )
         # Load the cascades once up front so a bad cascade is a start-up error, not a worker crash.
         self._recognizer_factory()

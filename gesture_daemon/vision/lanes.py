@@ -8,8 +8,9 @@ Why: a recognizer tracks sequentially (frame n's search region comes from frame 
 workers taking alternate frames each track over two-frame jumps and lose the hand more often than
 one worker does. So while a worker's recognizer tracks a hand, every frame goes to that worker, in
 frame order, and the others wait; tracking is cheap, one worker keeps up with the camera. While no
-hand is tracked, every free worker takes frames and searches (the search views are spread over
-consecutive frames, so two workers search twice as fast).
+hand is tracked, the worker that held the last lane comes first (it looks again where the hand was
+lost), and with ``fan_out`` every free worker searches the same frame, each another view (the search
+views are spread over frames, so two workers search twice as fast).
 
 Rules, applied as results come back (each worker's results come in its own frame order):
 
@@ -36,6 +37,7 @@ class TrackLane:
             raise ValueError(f"need at least one worker, got {workers}")
         self.workers = workers
         self._lane: int | None = None
+        self._last_lane: int | None = None
         self._forget: set[int] = set()
         self.lanes_started = 0
         """How many times a worker took the lane (a hand began to be tracked)."""
@@ -48,10 +50,21 @@ class TrackLane:
         return self._lane
 
     def choose(self, free: set[int]) -> int | None:
-        """The worker to give the next frame to, among ``free`` ones; None: wait for the lane's."""
+        """The worker to give the next frame to, among ``free`` ones; None: wait for the lane's.
+        Without a lane, the worker that held the last one comes first (it remembers where the hand
+        was lost and looks there again)."""
         if self._lane is not None:
             return self._lane if self._lane in free else None
+        if self._last_lane is not None and self._last_lane in free:
+            return self._last_lane
         return min(free) if free else None
+
+    def fan_out(self, first: int, free: set[int]) -> list[int]:
+        """The workers that search one frame together while no hand is tracked: ``first``, then
+        the other free ones (each recognizer searches another view of the same frame)."""
+        if self._lane is not None:
+            return [first]
+        return [first, *sorted(free - {first})]
 
     def started(self, worker: int) -> bool:
         """``worker`` takes a frame; True when it must forget its own track first."""
@@ -66,7 +79,7 @@ class TrackLane:
         self._check(worker)
         if tracking:
             if self._lane is None:
-                self._lane = worker
+                self._lane = self._last_lane = worker
                 self.lanes_started += 1
                 self._forget = set(range(self.workers)) - {worker}
             elif self._lane != worker:
@@ -81,6 +94,8 @@ class TrackLane:
         self._forget.add(worker)
         if self._lane == worker:
             self._lane = None
+        if self._last_lane == worker:
+            self._last_lane = None
 
     def _check(self, worker: int) -> None:
         if not 0 <= worker < self.workers:

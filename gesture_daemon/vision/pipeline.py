@@ -171,6 +171,14 @@ def _run_in_process(image: np.ndarray, forget: bool) -> Job:
     return _run(_process_recognizer, image, forget)
 
 
+def _rank(detection: Any) -> tuple[bool, float]:
+    """Order of the detections of one frame searched by several workers: a hand, then its score."""
+    if detection is None:
+        return (False, 0.0)
+    score = getattr(detection, "score", 0.0)
+    return (True, float(score) if isinstance(score, int | float) else 0.0)
+
+
 @dataclass
 class PoolStats:
     """Counters of the classifier pool."""
@@ -188,6 +196,9 @@ class ClassifierPool:
     ``on_result`` receives results in frame order. ``clock`` must be the clock of ``arrival_s``.
     Each worker has its own single-thread (or single-process) executor, so a recognizer's memory (the
     tracked hand) belongs to one worker and the ``TrackLane`` can send the tracked hand's frames to it.
+    With ``fan_out`` (thread workers only), a frame that comes while no hand is tracked goes to every
+    free worker; their recognizers search different views (``SearchCursor``) and the frame's result
+    is the best of their detections (highest score).
     """
 
     def __init__(
@@ -200,8 +211,10 @@ class ClassifierPool:
         kind: str = "thread",
         max_age_s: float = 0.3,
         clock: Callable[[], float] = time.monotonic,
+        fan_out: bool = False,
     ) -> None:
         self._queue = queue
+        self._fan_out = fan_out and kind == "thread"  # process workers do not share the search cursor
         self._factory = factory
         self._on_result = on_result
         self._workers = workers
@@ -274,36 +287,58 @@ class ClassifierPool:
             if age > self._max_age_s:
                 self.stats.stale_dropped += 1
                 continue
-            self._free.discard(worker)
+            group = self.lanes.fan_out(worker, self._free) if self._fan_out else [worker]
+            now = self._clock()
+            for w in group:
+                self._free.discard(w)
+                self._busy[w] = now
             self._reorder.started(frame.frame_number)
-            self._busy[worker] = self._clock()
-            forget = self.lanes.started(worker)
-            tg.create_task(self._classify(worker, frame, forget), name=f"classifier-{worker}")
+            forgets = [self.lanes.started(w) for w in group]
+            tg.create_task(self._classify(group, frame, forgets), name=f"classifier-{worker}")
 
-    async def _classify(self, worker: int, frame: FrameLike, forget: bool) -> None:
+    def _submit(self, worker: int, frame: FrameLike, forget: bool) -> asyncio.Future[Job]:
         loop = asyncio.get_running_loop()
         executor = self._executors[worker]
+        if self._kind == "process":
+            return loop.run_in_executor(executor, _run_in_process, frame.image, forget)
+        return loop.run_in_executor(executor, _run_in_thread, self._factory, frame.image, forget)
+
+    async def _classify(self, group: list[int], frame: FrameLike, forgets: list[bool]) -> None:
         try:
-            if self._kind == "process":
-                job = await loop.run_in_executor(executor, _run_in_process, frame.image, forget)
+            answers = await asyncio.gather(
+                *(self._submit(w, frame, f) for w, f in zip(group, forgets, strict=True)),
+                return_exceptions=True,
+            )
+        finally:
+            for w in group:
+                self._busy.pop(w, None)
+                self._free.add(w)
+            self._changed.set()
+        jobs: list[tuple[int, Job]] = []
+        for w, answer in zip(group, answers, strict=True):
+            if isinstance(answer, BaseException):
+                if not isinstance(answer, Exception):
+                    raise answer
+                # a recognizer failure must not kill the pipeline
+                self.stats.errors += 1
+                self.lanes.failed(w)
+                self._log.error("classifier_error", frame_number=frame.frame_number, error=repr(answer))
             else:
-                job = await loop.run_in_executor(executor, _run_in_thread, self._factory, frame.image, forget)
-        except Exception as err:  # a recognizer failure must not kill the pipeline
-            self.stats.errors += 1
-            self.lanes.failed(worker)
-            self._log.error("classifier_error", frame_number=frame.frame_number, error=repr(err))
+                jobs.append((w, answer))
+        if not jobs:
             ready = self._reorder.abandoned(frame.frame_number)
         else:
-            started, detection, finished, tracking = job
-            self.lanes.finished(worker, tracking)
+            # the best detection's worker first, so that it is the one that takes the lane
+            jobs.sort(key=lambda wj: _rank(wj[1][1]), reverse=True)
+            for w, job in jobs:
+                self.lanes.finished(w, job[3])
+            detection = jobs[0][1][1]
+            started = min(job[0] for _w, job in jobs)
+            finished = max(job[2] for _w, job in jobs)
             result = Classified(frame.frame_number, frame.arrival_s, started, finished, detection)
             self.stats.classified += 1
             self.stats.latencies_s.append(self._clock() - frame.arrival_s)  # arrival is on our clock
             ready = self._reorder.finished(result)
-        finally:
-            self._busy.pop(worker, None)
-            self._free.add(worker)
-            self._changed.set()
         for item in ready:
             self.last_result_s = self._clock()
             out = self._on_result(item)

@@ -208,7 +208,13 @@ async def test_pool_sends_the_tracked_hands_frames_to_one_worker_in_order() -> N
         for n, value in enumerate([11, 13, 2, 4], start=6):  # tracked, tracked, lost, a search
             q.put(_valued(n, value))
             await _until(lambda n=n: len(Tracker.log) == n + 1, f"frame {n}")
-        await _until(lambda: len(results) == 10, "every result")
+        Tracker.gate.clear()
+        q.put(_valued(10, 0))  # the worker that lost the hand searches first: it is kept busy
+        await _until(lambda: len(pool._busy) == 1, "frame 10 to start")
+        q.put(_valued(11, 6))  # so this one goes to the other worker, which forgets its old track
+        await _until(lambda: len(Tracker.log) == 11, "frame 11")
+        Tracker.gate.set()
+        await _until(lambda: len(results) == 12, "every result")
     finally:
         runner.cancel()
         with pytest.raises(asyncio.CancelledError):
@@ -216,10 +222,57 @@ async def test_pool_sends_the_tracked_hands_frames_to_one_worker_in_order() -> N
     hand = [(rec, value) for rec, value, _t in Tracker.log if value % 2 == 1]
     assert len({rec for rec, _v in hand}) == 1  # one recognizer tracked the hand
     assert [v for _r, v in hand] == [1, 3, 5, 7, 9, 11, 13]  # in frame order
-    (empty_rec,) = {rec for rec, value, _t in Tracker.log if value == 0}
-    assert empty_rec != hand[0][0]
-    # the search after the loss goes to the free worker, which forgot its stale track first
-    assert Tracker.log[-1][:2] == (empty_rec, 4)
+    empty_rec = Tracker.log[5][0]  # frame 0 finished after the five hand frames
+    assert Tracker.log[5][1] == 0 and empty_rec != hand[0][0]
+    # after the loss, the worker that lost the hand searches first (it looks where the hand was)
+    assert Tracker.log[9][:2] == (hand[0][0], 4)
+    assert Tracker.log[10][:2] == (empty_rec, 6)
     assert Tracker.resets == [empty_rec]
-    assert [r.frame_number for r in results] == list(range(10))
+    assert [r.frame_number for r in results] == list(range(12))
     assert pool.lanes.lanes_started == 1 and pool.lanes.lane is None
+
+
+@dataclass(frozen=True)
+class Seen:
+    score: float
+
+
+class HalfBlind:
+    """The second recognizer built finds (and then tracks) the hand on odd frames; the first never does."""
+
+    made: list[HalfBlind] = []  # noqa: RUF012 - the pool's recognizers, in the order built
+
+    def __init__(self) -> None:
+        self.index = len(self.made)
+        self.made.append(self)
+        self.frames: list[int] = []
+        self.tracking = False
+
+    def reset(self) -> None:
+        self.tracking = False
+
+    def recognize(self, frame: np.ndarray) -> Seen | None:
+        value = int(frame[0, 0])
+        self.frames.append(value)
+        self.tracking = self.index == 1 and value % 2 == 1
+        return Seen(0.9) if self.tracking else None
+
+
+async def test_fan_out_searches_one_frame_on_every_free_worker_and_keeps_the_best() -> None:
+    HalfBlind.made.clear()
+    q = FrameQueue(1)
+    results: list[Classified] = []
+    pool = ClassifierPool(q, HalfBlind, results.append, workers=2, max_age_s=30.0, fan_out=True)
+    runner = asyncio.create_task(pool.run())
+    try:
+        for n, value in enumerate([2, 4, 1, 3, 5]):  # two empty frames, then a hand
+            q.put(_valued(n, value))
+            await _until(lambda n=n: len(results) == n + 1, f"frame {n}")
+    finally:
+        runner.cancel()
+        with pytest.raises(asyncio.CancelledError):
+            await runner
+    blind, seeing = sorted(HalfBlind.made, key=lambda r: r.index)
+    assert blind.frames == [2, 4, 1]  # searched every frame while nothing was tracked
+    assert seeing.frames == [2, 4, 1, 3, 5]  # and the tracker's frames went to the tracker alone
+    assert [r.detection for r in results] == [None, None, Seen(0.9), Seen(0.9), Seen(0.9)]

@@ -17,7 +17,9 @@ Theory of operation
   A hand counts when its presence reaches ``presence``.
 - Re-acquiring: an operator drops the hand between gestures and raises it where it was, so for
   ``REACQUIRE_FRAMES`` search steps after a hand is lost every other step looks at a square view
-  around the lost hand's region instead of the next view of the schedule.
+  around the lost hand's region instead of the next view of the schedule, and after that every
+  ``REACQUIRE_LATER_EVERY``-th step a wider one there (the coarsest tile: the operator stands where
+  the hand was, and the next gesture may be the other hand's), until a hand is found.
 - ``recognize_full`` (still images): no memory; the levels of the search coarse to fine, stopping at
   the first level that yields a hand.
 - The answer: among the frame's hands, the best gesture score that is one of the five (and allowed
@@ -48,6 +50,9 @@ MIN_REGION_PX = 12.0
 
 REACQUIRE_FRAMES = 45
 """After a hand is lost, this many search steps look again where it was, every other step."""
+
+REACQUIRE_LATER_EVERY = 4
+"""After those, every this many search steps look around where it was (until a hand is found)."""
 
 REACQUIRE_SCALE = 2.0
 """The re-acquire view is this many times the lost hand's region, square (at least a 0.4 tile)."""
@@ -176,11 +181,16 @@ class LandmarkRecognizer:
         return detection
 
     def _next_view(self, width: int, height: int) -> View:
-        """The re-acquire view every other step shortly after a loss, else the schedule's next."""
-        if self._lost is not None and self._lost_steps < REACQUIRE_FRAMES:
+        """The re-acquire view every other step shortly after a loss, then every
+        ``REACQUIRE_LATER_EVERY`` steps a wider one (the coarsest tile, centred there: the next
+        gesture may be the other hand), else the schedule's next."""
+        if self._lost is not None:
             self._lost_steps += 1
-            if self._lost_steps % 2 == 1:
-                return reacquire_view(self._lost, width, height, self._tiles)
+            if self._lost_steps <= REACQUIRE_FRAMES:
+                if self._lost_steps % 2 == 1:
+                    return reacquire_view(self._lost, width, height, self._tiles)
+            elif self._lost_steps % REACQUIRE_LATER_EVERY == 1:
+                return reacquire_view(self._lost, width, height, self._tiles, wide=True)
         return self._schedule[SearchCursor.next_index() % len(self._schedule)]
 
     def recognize_full(self, frame: np.ndarray) -> Detection | None:
@@ -242,11 +252,11 @@ class LandmarkRecognizer:
         )
 
 
-def reacquire_view(lost: Region, width: int, height: int, tiles: list[float]) -> View:
+def reacquire_view(lost: Region, width: int, height: int, tiles: list[float], wide: bool = False) -> View:
     """A square view centred on a lost hand's region, ``REACQUIRE_SCALE`` times its size but at least
-    the finest search tile, inside the frame."""
-    finest = min(tiles) if tiles else 0.4
-    side = round(max(lost.size * REACQUIRE_SCALE, finest * height))
+    the finest search tile (``wide``: the coarsest), inside the frame."""
+    tile = (max(tiles) if wide else min(tiles)) if tiles else 0.4
+    side = round(max(lost.size * REACQUIRE_SCALE, tile * height))
     side = max(16, min(side, width, height))
     x = round(min(max(lost.cx - side / 2, 0), width - side))
     y = round(min(max(lost.cy - side / 2, 0), height - side))

@@ -10,7 +10,11 @@ import pytest
 from gesture_daemon.config import VisionConfig
 from gesture_daemon.synth.scene import background
 from gesture_daemon.vision.backends import make_recognizer
-from gesture_daemon.vision.landmarks.recognizer import LandmarkRecognizer
+from gesture_daemon.vision.landmarks.recognizer import (
+    REACQUIRE_FRAMES,
+    REACQUIRE_LATER_EVERY,
+    LandmarkRecognizer,
+)
 from gesture_daemon.vision.landmarks.search import schedule, search_levels
 
 from .conftest import Photo, pick
@@ -129,6 +133,17 @@ def test_a_lost_hand_is_searched_for_again() -> None:
     assert rec.last_view != lost_view  # the schedule's turn
     rec.recognize(empty)
     assert rec.last_view == lost_view
+    for _ in range(REACQUIRE_FRAMES - 3):
+        rec.recognize(empty)
+    # later, every REACQUIRE_LATER_EVERY steps a wider view around the same place
+    views = []
+    for _ in range(2 * REACQUIRE_LATER_EVERY):
+        rec.recognize(empty)
+        views.append(rec.last_view)
+    wide = views[REACQUIRE_LATER_EVERY - 1]  # steps 46..53: the wide view on 49 and 53
+    assert wide is not None and views[-1] == wide and views.count(wide) == 2
+    assert wide[2] == wide[3] >= round(0.6 * 360)  # at least the coarsest tile
+    assert abs(wide[0] + wide[2] / 2 - (x + side / 2)) <= 1  # centred where the lost view was
 
 
 def test_reacquire_view_is_square_inside_the_frame_and_around_the_region() -> None:
@@ -139,6 +154,8 @@ def test_reacquire_view_is_square_inside_the_frame_and_around_the_region() -> No
     assert w == h == 144 and x + w == 640 and y == 0  # at least the finest tile, pushed inside
     x, y, w, h = reacquire_view(Region(320.0, 180.0, 100.0), 640, 360, [0.6, 0.4])
     assert (w, h) == (200, 200) and (x + w / 2, y + h / 2) == (320, 180)
+    x, y, w, h = reacquire_view(Region(320.0, 180.0, 50.0), 640, 360, [0.6, 0.4], wide=True)
+    assert (w, h) == (216, 216) and (x + w / 2, y + h / 2) == (320, 180)  # the coarsest tile
 
 
 def test_720p_frames_are_taken_as_they_are() -> None:
