@@ -120,8 +120,8 @@ vision:
   workers: 2
   # Classifier workers as threads (OpenCV releases the GIL) or processes. Default: thread.
   worker_kind: thread
-  # While no hand is tracked, give each frame to every free thread worker, each searching another view (two views per frame on two cores). Default: true.
-  search_fan_out: true
+  # While no hand is tracked, give each frame to every free thread worker, each searching another view (two views per frame on two cores; off: one misread the demo flight's little finger as palm). Default: false.
+  search_fan_out: false
   # Front camera model.
   camera:
     # Frame width, in pixels. Default: 640.

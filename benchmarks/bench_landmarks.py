@@ -106,9 +106,10 @@ class _Frame:
     arrival_s: float
 
 
-def two_workers(make: Any, frames: list[tuple[np.ndarray, str, int]]) -> dict[str, Any]:
+def two_workers(make: Any, frames: list[tuple[np.ndarray, str, int]], fan_out: bool) -> dict[str, Any]:
     """The daemon's classifier pool with two thread workers (``vision.lanes``: a tracked hand's
-    frames go to one worker). Every frame is classified: the next goes in once the pool took the last."""
+    frames go to one worker; ``fan_out``: a frame searched while nothing is tracked goes to both).
+    Every frame is classified: the next goes in once the pool took the last."""
     got: dict[int, Any] = {}
     lat: list[float] = []
     tracked: list[float] = []
@@ -119,7 +120,7 @@ def two_workers(make: Any, frames: list[tuple[np.ndarray, str, int]]) -> dict[st
 
     async def feed() -> float:
         queue = FrameQueue(1)
-        pool = ClassifierPool(queue, make, on_result, workers=2, max_age_s=1e9)
+        pool = ClassifierPool(queue, make, on_result, workers=2, max_age_s=1e9, fan_out=fan_out)
         runner = asyncio.create_task(pool.run())
         t0 = time.perf_counter()
         for i, (image, _truth, _px) in enumerate(frames):
@@ -160,6 +161,7 @@ def main() -> None:
     ap.add_argument("--frames", type=int, default=480)
     ap.add_argument("--hands", default=str(ROOT.parent / "shared" / "data" / "hands-real"))
     ap.add_argument("--backends", default="landmarks,cascades")
+    ap.add_argument("--two-only", action="store_true", help="only the two-worker pool variants")
     ap.add_argument(
         "--tracking-model", choices=("full", "lite"), default=None, help="vision.landmarks.tracking_model"
     )
@@ -180,23 +182,27 @@ def main() -> None:
         def make(cfg: VisionConfig = cfg) -> Any:
             return make_recognizer(cfg, ROOT)
 
-        r = one_worker(make(), frames)
-        print(
-            f"{backend + ', 1 worker':<30}{r['fps']:>9.1f}{r['p50_ms']:>8.1f}{r['p95_ms']:>8.1f}{r['accuracy']:>10.3f}"
-            f"{_ms(r['tracking_p95_ms']):>17}"
-        )
-        if r["finds45"]:
-            n = [f[0] for f in r["finds45"]]
-            s = [f[1] for f in r["finds45"]]
+        if not args.two_only:
+            r = one_worker(make(), frames)
             print(
-                f"  first find of a 45 px hand: {len(n)} segments found, frames median {statistics.median(n)} "
-                f"(max {max(n)}), processing time median {1000 * statistics.median(s):.0f} ms (max {1000 * max(s):.0f} ms)"
+                f"{backend + ', 1 worker':<30}{r['fps']:>9.1f}{r['p50_ms']:>8.1f}{r['p95_ms']:>8.1f}"
+                f"{r['accuracy']:>10.3f}{_ms(r['tracking_p95_ms']):>17}"
             )
-        r2 = two_workers(make, frames)
-        print(
-            f"{backend + ', 2 workers':<30}{r2['fps']:>9.1f}{r2['p50_ms']:>8.1f}{r2['p95_ms']:>8.1f}{r2['accuracy']:>10.3f}"
-            f"{_ms(r2['tracking_p95_ms']):>17}"
-        )
+            if r["finds45"]:
+                n = [f[0] for f in r["finds45"]]
+                s = [f[1] for f in r["finds45"]]
+                print(
+                    f"  first find of a 45 px hand: {len(n)} segments found, frames median "
+                    f"{statistics.median(n)} (max {max(n)}), processing time median "
+                    f"{1000 * statistics.median(s):.0f} ms (max {1000 * max(s):.0f} ms)"
+                )
+        for fan_out in (True, False):
+            r2 = two_workers(make, frames, fan_out)
+            name = f"{backend}, 2 workers" + (", fan-out" if fan_out else "")
+            print(
+                f"{name:<30}{r2['fps']:>9.1f}{r2['p50_ms']:>8.1f}{r2['p95_ms']:>8.1f}{r2['accuracy']:>10.3f}"
+                f"{_ms(r2['tracking_p95_ms']):>17}"
+            )
 
 
 if __name__ == "__main__":

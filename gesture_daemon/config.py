@@ -333,10 +333,11 @@ class VisionConfig(_Model):
         "thread", description="Classifier workers as threads (OpenCV releases the GIL) or processes."
     )
     search_fan_out: bool = Field(
-        True,
+        False,
         description=(
             "While no hand is tracked, give each frame to every free thread worker, each searching "
-            "another view (two views per frame on two cores)."
+            "another view (two views per frame on two cores; off: one misread the demo flight's "
+            "little finger as palm)."
         ),
     )
     camera: CameraConfig = Field(default_factory=CameraConfig, description="Front camera model.")
