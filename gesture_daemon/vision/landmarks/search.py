@@ -9,8 +9,9 @@ whose side is a fraction ``t`` of the frame height is scaled by ``192 / (t * hei
 45 px hand is 40 px in a 0.6 tile, 60 px in a 0.4 tile of a 360-row frame). The tiles of one scale
 overlap by ``overlap`` of their side, so a hand cut by one tile's edge is whole in its neighbour.
 A still image (``recognize_full``) tries the levels coarse to fine and stops at the first that
-finds a hand; the video path looks at one view per frame, cycling (``SearchCursor``), so the
-search costs one detector call per frame and hands off to tracking as soon as a hand is found.
+finds a hand; the video path looks at one view per frame, cycling (``SearchCursor``) through the
+levels interleaved (``schedule``: the whole frame every few frames, the tiles in their turns), so
+the search costs one detector call per frame and hands off to tracking as soon as a hand is found.
 """
 
 from __future__ import annotations
@@ -51,14 +52,35 @@ def search_levels(width: int, height: int, tiles: Sequence[float], overlap: floa
 
 
 def schedule(levels: Sequence[Sequence[View]]) -> list[View]:
-    """One detector call per frame: the whole frame before each level of tiles, so a near hand is
-    never more than one level's length away."""
-    out: list[View] = []
+    """One detector call per frame: the levels interleaved, weighted by their number of tiles.
+
+    The whole frame (which finds every hand of an operator up to about 1.7 m in 640x360) has weight
+    1, the coarsest level of tiles 1, and every finer level as many times its share as it has times
+    the coarsest level's tiles (rounded up), so each level takes its turn through the cycle (a smooth
+    weighted round robin) and the whole frame comes every few frames instead of once per level. One
+    cycle visits every tile of every level at least once.
+    """
     whole = levels[0][0]
-    for level in levels[1:]:
-        out.append(whole)
-        out.extend(level)
-    return out or [whole]
+    tiles = [list(level) for level in levels[1:] if level]
+    if not tiles:
+        return [whole]
+    base = len(tiles[0])
+    lanes: list[list[View]] = [[whole], *tiles]
+    weights = [1, 1, *(max(1, math.ceil(len(t) / base)) for t in tiles[1:])]
+    # long enough for every level to go round all its views
+    rounds = max(math.ceil(len(views) / w) for views, w in zip(lanes, weights, strict=True))
+    out: list[View] = []
+    cursor = [0] * len(lanes)
+    credit = [0] * len(lanes)
+    total = sum(weights)
+    for _ in range(total * rounds):
+        for i, w in enumerate(weights):
+            credit[i] += w
+        pick = max(range(len(lanes)), key=lambda i: credit[i])
+        credit[pick] -= total
+        out.append(lanes[pick][cursor[pick] % len(lanes[pick])])
+        cursor[pick] += 1
+    return out
 
 
 class SearchCursor:
