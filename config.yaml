@@ -120,6 +120,8 @@ vision:
   workers: 2
   # Classifier workers as threads (OpenCV releases the GIL) or processes. Default: thread.
   worker_kind: thread
+  # While no hand is tracked, give each frame to every free thread worker, each searching another view (two views per frame on two cores; off: one misread the demo flight's little finger as palm). Default: false.
+  search_fan_out: false
   # Front camera model.
   camera:
     # Frame width, in pixels. Default: 640.
@@ -206,6 +208,8 @@ control:
   cooldown_s: 2.0
   # Hover this soon after a motion gesture is released or lost, in s. Default: 0.2.
   release_hover_s: 0.2
+  # A held gesture may go unseen this long without ending its hold (a blink of the tracker; 0 = off), in s. Below `watchdog.operator_lost_s`; motion still hovers after `release_hover_s`. Default: 0.3.
+  hold_gap_s: 0.3
   # PCMD magnitude for left/right/forward/back, fraction of the limits. Default: 0.15.
   motion_speed: 0.15
   # Distance the `standoff` command holds from the operator, in metres. Default: 1.2.

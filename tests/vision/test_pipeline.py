@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -151,3 +152,127 @@ async def test_process_pool_classifies_in_worker_processes() -> None:
     with pytest.raises(asyncio.CancelledError):
         await runner
     assert [r.detection for r in results] == [9]
+
+
+class Tracker:
+    """Tracks a 'hand' on frames whose value is odd, and logs (recognizer id, frame, tracking)."""
+
+    log: list[tuple[int, int, bool]] = []  # noqa: RUF012 - shared by the pool's recognizers
+    resets: list[int] = []  # noqa: RUF012
+    gate = threading.Event()
+
+    def __init__(self) -> None:
+        self.tracking = False
+
+    def reset(self) -> None:
+        self.tracking = False
+        self.resets.append(id(self))
+
+    def recognize(self, frame: np.ndarray) -> int:
+        value = int(frame[0, 0])
+        if value == 0:
+            self.gate.wait(10)  # frame 0 holds its worker busy until the test lets it go
+        self.tracking = value % 2 == 1
+        self.log.append((id(self), value, self.tracking))
+        return value
+
+
+def _valued(n: int, value: int) -> Frame:
+    return Frame(np.full((4, 4), value, np.uint8), n, time.monotonic())
+
+
+async def _until(pred: Callable[[], bool], what: str) -> None:
+    for _ in range(2000):
+        if pred():
+            return
+        await asyncio.sleep(0.005)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+async def test_pool_sends_the_tracked_hands_frames_to_one_worker_in_order() -> None:
+    Tracker.log.clear()
+    Tracker.resets.clear()
+    Tracker.gate.clear()
+    q = FrameQueue(1)
+    results: list[Classified] = []
+    pool = ClassifierPool(q, Tracker, results.append, workers=2, max_age_s=30.0)
+    runner = asyncio.create_task(pool.run())
+    try:
+        q.put(_frame(0))  # worker 0 is kept busy with an empty frame
+        await _until(lambda: pool.oldest_in_flight_s() is not None, "frame 0 to start")
+        for n, value in enumerate([1, 3, 5, 7, 9], start=1):  # a hand, tracked
+            q.put(_valued(n, value))
+            await _until(lambda n=n: len(Tracker.log) == n, f"frame {n}")
+        Tracker.gate.set()  # worker 0 is free now; the hand's frames must stay on the tracker's worker
+        await _until(lambda: len(Tracker.log) == 6, "frame 0 to finish")
+        for n, value in enumerate([11, 13, 2, 4], start=6):  # tracked, tracked, lost, a search
+            q.put(_valued(n, value))
+            await _until(lambda n=n: len(Tracker.log) == n + 1, f"frame {n}")
+        Tracker.gate.clear()
+        q.put(_valued(10, 0))  # the worker that lost the hand searches first: it is kept busy
+        await _until(lambda: len(pool._busy) == 1, "frame 10 to start")
+        q.put(_valued(11, 6))  # so this one goes to the other worker, which forgets its old track
+        await _until(lambda: len(Tracker.log) == 11, "frame 11")
+        Tracker.gate.set()
+        await _until(lambda: len(results) == 12, "every result")
+    finally:
+        runner.cancel()
+        with pytest.raises(asyncio.CancelledError):
+            await runner
+    hand = [(rec, value) for rec, value, _t in Tracker.log if value % 2 == 1]
+    assert len({rec for rec, _v in hand}) == 1  # one recognizer tracked the hand
+    assert [v for _r, v in hand] == [1, 3, 5, 7, 9, 11, 13]  # in frame order
+    empty_rec = Tracker.log[5][0]  # frame 0 finished after the five hand frames
+    assert Tracker.log[5][1] == 0 and empty_rec != hand[0][0]
+    # after the loss, the worker that lost the hand searches first (it looks where the hand was)
+    assert Tracker.log[9][:2] == (hand[0][0], 4)
+    assert Tracker.log[10][:2] == (empty_rec, 6)
+    assert Tracker.resets == [empty_rec]
+    assert [r.frame_number for r in results] == list(range(12))
+    assert pool.lanes.lanes_started == 1 and pool.lanes.lane is None
+
+
+@dataclass(frozen=True)
+class Seen:
+    score: float
+
+
+class HalfBlind:
+    """The second recognizer built finds (and then tracks) the hand on odd frames; the first never does."""
+
+    made: list[HalfBlind] = []  # noqa: RUF012 - the pool's recognizers, in the order built
+
+    def __init__(self) -> None:
+        self.index = len(self.made)
+        self.made.append(self)
+        self.frames: list[int] = []
+        self.tracking = False
+
+    def reset(self) -> None:
+        self.tracking = False
+
+    def recognize(self, frame: np.ndarray) -> Seen | None:
+        value = int(frame[0, 0])
+        self.frames.append(value)
+        self.tracking = self.index == 1 and value % 2 == 1
+        return Seen(0.9) if self.tracking else None
+
+
+async def test_fan_out_searches_one_frame_on_every_free_worker_and_keeps_the_best() -> None:
+    HalfBlind.made.clear()
+    q = FrameQueue(1)
+    results: list[Classified] = []
+    pool = ClassifierPool(q, HalfBlind, results.append, workers=2, max_age_s=30.0, fan_out=True)
+    runner = asyncio.create_task(pool.run())
+    try:
+        for n, value in enumerate([2, 4, 1, 3, 5]):  # two empty frames, then a hand
+            q.put(_valued(n, value))
+            await _until(lambda n=n: len(results) == n + 1, f"frame {n}")
+    finally:
+        runner.cancel()
+        with pytest.raises(asyncio.CancelledError):
+            await runner
+    blind, seeing = sorted(HalfBlind.made, key=lambda r: r.index)
+    assert blind.frames == [2, 4, 1]  # searched every frame while nothing was tracked
+    assert seeing.frames == [2, 4, 1, 3, 5]  # and the tracker's frames went to the tracker alone
+    assert [r.detection for r in results] == [None, None, Seen(0.9), Seen(0.9), Seen(0.9)]
