@@ -1,4 +1,4 @@
-"""``gesture-daemon simulate``: run the simulated AR.Drone 2.0 on real sockets until stopped.
+"""``gesture-daemon simulate``: run the simulated AR.Drone 2.0 or Tello on real sockets until stopped.
 
 Owns: the subcommand's arguments and running ``gesture_daemon.sim.Simulator`` under asyncio with
 SIGINT/SIGTERM handled. Must not: hold any simulator logic.
@@ -9,6 +9,10 @@ By default it binds ``simulator.bind`` (127.0.0.1) on the drone's real ports (AT
 ``--exit-at-end`` as well, it stops when the scenario ends. With ``--camera SOURCE`` the front camera
 shows a webcam, a video file or a folder of images (``sim.camera_source``) instead of the rendered
 operator.
+
+``--model tello`` runs the simulated Tello instead (``sim.tello_server``): it binds the command port
+(8889/udp) and sends state and video to the commanding host's ports 8890 and 11111; ``--ports
+COMMAND,STATE,VIDEO`` overrides the three.
 """
 
 from __future__ import annotations
@@ -25,6 +29,7 @@ from gesture_daemon.sim.camera_args import add_camera_arguments, camera_from_arg
 from gesture_daemon.sim.camera_source import SharedCamera
 from gesture_daemon.sim.scenario import Scenario, load_scenario
 from gesture_daemon.sim.simulator import SimPorts, Simulator
+from gesture_daemon.sim.tello_server import TelloPorts, TelloSimulator
 
 
 def register(sub: Any) -> None:
@@ -36,6 +41,11 @@ def register(sub: Any) -> None:
         "--ports",
         metavar="AT,NAVDATA,VIDEO[,CONTROL]",
         help="ports to bind (default: the drone's real ports 5556,5554,5555,5559; 0 = any free port)",
+    )
+    p.add_argument(
+        "--model",
+        choices=("ardrone2", "tello"),
+        help="which drone to simulate (default: the config's drone.model, else ardrone2)",
     )
     p.add_argument("--exit-at-end", action="store_true", help="stop when the scenario ends")
     add_camera_arguments(p)
@@ -53,12 +63,16 @@ def _settings(args: argparse.Namespace) -> Settings:
 async def _main(
     settings: Settings,
     scenario: Scenario | None,
-    ports: SimPorts | None,
+    ports: SimPorts | TelloPorts | None,
     exit_at_end: bool,
     camera: SharedCamera | None = None,
 ) -> int:
     log = get_logger("simulate")
-    sim = Simulator(settings, scenario, ports, camera_factory=camera)
+    sim: Simulator
+    if isinstance(ports, TelloPorts):
+        sim = TelloSimulator(settings, scenario, ports, camera_factory=camera)
+    else:
+        sim = Simulator(settings, scenario, ports, camera_factory=camera)
     await sim.start()
     stop = asyncio.Event()
     loop = asyncio.get_running_loop()
@@ -81,7 +95,12 @@ async def _main(
 def run(args: argparse.Namespace) -> int:
     settings = _settings(args)
     scenario = load_scenario(args.scenario) if args.scenario else None
-    ports = SimPorts.parse(args.ports) if args.ports else None
+    model = args.model or getattr(settings.drone, "model", "ardrone2")
+    ports: SimPorts | TelloPorts | None
+    if model == "tello":
+        ports = TelloPorts.parse(args.ports) if args.ports else TelloPorts.from_settings(settings)
+    else:
+        ports = SimPorts.parse(args.ports) if args.ports else None
     camera = camera_from_args(args)
     configure_logging(settings.logging.level, settings.logging.format)  # only once the input is good
     try:

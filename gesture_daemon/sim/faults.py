@@ -21,6 +21,11 @@ Fault types (``fault:`` key) and what each does on the wire:
 | ``motors`` | | motor problem (state bits 12 and 22): emergency, not resettable while active |
 | ``wind`` | ``speed_m_s``, ``direction_deg`` (0 = toward +y, 90 = toward +x) | drift |
 | ``reboot`` | | drone power-cycles: navdata back to bootstrap, sequences restart, config reset, TCP closed; silent for ``duration`` |
+| ``reply_loss`` | ``percent`` | Tello only: that share of command replies is lost (the command itself is carried out) |
+| ``wifi_loss`` | | Tello only: nothing in or out (commands, replies, state, video); the drone flies on its own rules |
+
+On the Tello simulator ``at_*`` faults and ``latency`` ``at`` act on its commands, ``navdata_*`` and
+``latency`` ``navdata`` on its state lines, and ``tcp_drop`` does nothing (there is no TCP).
 
 Every fault has ``at`` (seconds after the scenario start; ignored by ``inject``) and ``duration``
 (seconds; ``None`` = until the simulator stops). One-shot faults (``tcp_drop``, ``battery``,
@@ -104,6 +109,15 @@ class Reboot(_Fault):
     duration: float | None = Field(2.0, gt=0.0, description="Time the drone stays silent, in seconds.")
 
 
+class ReplyLoss(_Fault):
+    fault: Literal["reply_loss"] = "reply_loss"
+    percent: float = Field(ge=0.0, le=100.0, description="Share of Tello command replies dropped.")
+
+
+class WifiLoss(_Fault):
+    fault: Literal["wifi_loss"] = "wifi_loss"
+
+
 Fault = Annotated[
     AtLoss
     | NavdataLoss
@@ -116,7 +130,9 @@ Fault = Annotated[
     | Emergency
     | Motors
     | Wind
-    | Reboot,
+    | Reboot
+    | ReplyLoss
+    | WifiLoss,
     Field(discriminator="fault"),
 ]
 """Any fault; ``fault`` picks the class."""
@@ -173,8 +189,11 @@ class ActiveFaults:
     def is_active(self, kind: type[_Fault]) -> bool:
         return any(isinstance(a.fault, kind) for a in self._active)
 
-    def _lose(self, kind: type[AtLoss] | type[NavdataLoss]) -> bool:
-        pct = max((f.percent for f in self._of(kind) if isinstance(f, AtLoss | NavdataLoss)), default=0.0)
+    def _lose(self, kind: type[AtLoss] | type[NavdataLoss] | type[ReplyLoss]) -> bool:
+        pct = max(
+            (f.percent for f in self._of(kind) if isinstance(f, AtLoss | NavdataLoss | ReplyLoss)),
+            default=0.0,
+        )
         return pct > 0.0 and self._rng.random() * 100.0 < pct
 
     def drop_at(self) -> bool:
@@ -184,6 +203,13 @@ class ActiveFaults:
     def drop_navdata(self) -> bool:
         """Should this outgoing navdata datagram be lost (loss or blackout)?"""
         return self.is_active(NavdataBlackout) or self._lose(NavdataLoss)
+
+    def drop_reply(self) -> bool:
+        """Should this Tello command reply be lost?"""
+        return self._lose(ReplyLoss)
+
+    def wifi_lost(self) -> bool:
+        return self.is_active(WifiLoss)
 
     def delay_s(self, channel: Literal["at", "navdata", "video"]) -> float:
         """Added latency for one datagram/frame on ``channel``, in seconds (0 when none)."""

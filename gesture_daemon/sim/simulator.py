@@ -215,64 +215,12 @@ class Simulator:
             self.lockstep.install(loop)  # from here on loop.time() is the virtual clock
         now = loop.time()
         host = self.settings.simulator.bind
-        sc = self.scenario
-        kwargs: dict[str, Any] = {}
-        if self._com_watchdog_bit_s is not None:
-            kwargs["com_watchdog_bit_s"] = self._com_watchdog_bit_s
-        self._drone = SimDrone(
-            self._events,
-            now=now,
-            start_distance_m=sc.operator_distance_m if sc else 2.0,
-            battery_pct=sc.battery_pct if sc else 100.0,
-            **kwargs,
-        )
-        req = self._requested_ports
+        self._drone = self._make_drone(now)
         try:
-            at_t, at_p = await loop.create_datagram_endpoint(
-                lambda: AtServer(
-                    self._on_at,
-                    drop=self._faults.drop_at,
-                    delay_s=lambda: self._faults.delay_s("at"),
-                    offline=self._faults.rebooting,
-                ),
-                local_addr=(host, req.at),
-            )
-            self._transports.append(at_t)
-            self._at = at_p
-            nd_t, nd_p = await loop.create_datagram_endpoint(
-                lambda: NavdataServer(
-                    self._on_trigger,
-                    drop=self._faults.drop_navdata,
-                    delay_s=lambda: self._faults.delay_s("navdata"),
-                ),
-                local_addr=(host, req.navdata),
-            )
-            self._transports.append(nd_t)
-            self._navdata = nd_p
-            self._video = VideoServer(
-                view=self._camera_view,
-                mode=self._video_mode,
-                fps=self._video_fps,
-                camera_factory=self._camera_factory,
-                faults=self._faults,
-                offline=self._faults.rebooting,
-                boot_s=lambda: self.drone.boot_s,
-                emit=self._emit_now,
-                header_size=self.settings.simulator.video_header_size,
-                gate=self.lockstep,
-            )
-            video_port = await self._video.start(host, req.video)
-            self._control = ControlServer(self._emit_now)
-            control_port = await self._control.start(host, req.control)
+            self._ports = await self._bind(loop, host, self._requested_ports)
         except OSError as err:
             await self._close_endpoints()
             raise UserInputError(f"simulator cannot bind on {host}: {err.strerror or err}") from None
-        self._ports = SimPorts(
-            at=int(at_t.get_extra_info("sockname")[1]),
-            navdata=int(nd_t.get_extra_info("sockname")[1]),
-            video=video_port,
-            control=control_port,
-        )
         self._sim_time = now
         self._next_navdata = now
         self._started = True
@@ -282,6 +230,66 @@ class Simulator:
         elif self._clock.scenario.start_on == "start":
             self._start_scenario(now)
         self._tick_task = asyncio.create_task(self._tick_loop(), name="sim-tick")
+
+    def _make_drone(self, now: float) -> SimDrone:
+        """The firmware and body this simulator runs (the Tello simulator makes its own)."""
+        kwargs = self._body_kwargs()
+        if self._com_watchdog_bit_s is not None:
+            kwargs["com_watchdog_bit_s"] = self._com_watchdog_bit_s
+        return SimDrone(self._events, now=now, **kwargs)
+
+    def _body_kwargs(self) -> dict[str, Any]:
+        """Where the body starts and its battery, from the scenario."""
+        sc = self.scenario
+        return {
+            "start_distance_m": sc.operator_distance_m if sc else 2.0,
+            "battery_pct": sc.battery_pct if sc else 100.0,
+        }
+
+    async def _bind(self, loop: asyncio.AbstractEventLoop, host: str, req: SimPorts) -> SimPorts:
+        """Bind every endpoint; returns the bound ports (``OSError`` when one cannot bind)."""
+        at_t, at_p = await loop.create_datagram_endpoint(
+            lambda: AtServer(
+                self._on_at,
+                drop=self._faults.drop_at,
+                delay_s=lambda: self._faults.delay_s("at"),
+                offline=self._faults.rebooting,
+            ),
+            local_addr=(host, req.at),
+        )
+        self._transports.append(at_t)
+        self._at = at_p
+        nd_t, nd_p = await loop.create_datagram_endpoint(
+            lambda: NavdataServer(
+                self._on_trigger,
+                drop=self._faults.drop_navdata,
+                delay_s=lambda: self._faults.delay_s("navdata"),
+            ),
+            local_addr=(host, req.navdata),
+        )
+        self._transports.append(nd_t)
+        self._navdata = nd_p
+        self._video = VideoServer(
+            view=self._camera_view,
+            mode=self._video_mode,
+            fps=self._video_fps,
+            camera_factory=self._camera_factory,
+            faults=self._faults,
+            offline=self._faults.rebooting,
+            boot_s=lambda: self.drone.boot_s,
+            emit=self._emit_now,
+            header_size=self.settings.simulator.video_header_size,
+            gate=self.lockstep,
+        )
+        video_port = await self._video.start(host, req.video)
+        self._control = ControlServer(self._emit_now)
+        control_port = await self._control.start(host, req.control)
+        return SimPorts(
+            at=int(at_t.get_extra_info("sockname")[1]),
+            navdata=int(nd_t.get_extra_info("sockname")[1]),
+            video=video_port,
+            control=control_port,
+        )
 
     async def stop(self) -> None:
         """Close every endpoint and stop the tick."""
@@ -518,6 +526,11 @@ class Simulator:
                 drone.step(dt, self._sim_time, wind_m_s=wind, motor_fault=motor)
         if self._sim_time + dt <= now:
             self._sim_time = now  # dropped time after a long stall: the body does not jump
+        self._telemetry(now, wind, motor)
+
+    def _telemetry(self, now: float, wind: tuple[float, float], motor: bool) -> None:
+        """Send navdata when it is due (the Tello simulator sends its state lines instead)."""
+        drone = self.drone
         nd = self._navdata
         if nd is None or self._faults.rebooting():
             return

@@ -15,6 +15,8 @@ from gesture_daemon.ardrone.navdata import StateFlag, decode_navdata
 from gesture_daemon.cli import main
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.sim.simulator import SimPorts
+from gesture_daemon.sim.tello_server import TelloPorts
+from gesture_daemon.tello.state import parse_state
 
 
 def _free(kind: int) -> int:
@@ -87,4 +89,64 @@ def test_simulate_serves_navdata_and_exits_at_the_scenario_end(tmp_path: Path) -
     events = [json.loads(line)["event"] for line in out.splitlines() if line.startswith("{")]
     assert events[0] == "sim_started"
     assert "sim_navdata_client" in events and "sim_scenario_ended" in events
+    assert events[-1] == "simulate_exited"
+
+
+def test_tello_ports_parse() -> None:
+    assert TelloPorts.parse("0, 5,6") == TelloPorts(0, 5, 6)
+    for bad in ("1,2", "a,b,c", "1,2,70000"):
+        with pytest.raises(UserInputError, match="COMMAND,STATE,VIDEO"):
+            TelloPorts.parse(bad)
+
+
+def test_simulate_model_tello_answers_command_and_sends_state(tmp_path: Path) -> None:
+    sc = tmp_path / "short.yaml"
+    sc.write_text("start_on: connect\nend: 3.0\nsteps:\n  - {at: 0.2, gesture: palm, hold: 0.5}\n")
+    cmd = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    state = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    cmd.bind(("127.0.0.1", 0))
+    state.bind(("127.0.0.1", 0))
+    cmd.settimeout(0.3)
+    state.settimeout(5.0)
+    command_port = _free(socket.SOCK_DGRAM)
+    ports = f"{command_port},{state.getsockname()[1]},{_free(socket.SOCK_DGRAM)}"
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "gesture_daemon.cli",
+            "simulate",
+            "--model",
+            "tello",
+            "--scenario",
+            str(sc),
+            "--ports",
+            ports,
+            "--exit-at-end",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        reply = None
+        deadline = time.monotonic() + 60  # a loaded machine imports slowly
+        while reply is None and time.monotonic() < deadline:
+            cmd.sendto(b"command", ("127.0.0.1", command_port))
+            try:
+                reply = cmd.recv(64)
+            except (TimeoutError, ConnectionRefusedError):
+                continue
+        assert reply == b"ok"
+        assert parse_state(state.recv(4096)).bat == 100
+        out, err = proc.communicate(timeout=15)
+    finally:
+        cmd.close()
+        state.close()
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 0, err
+    events = [json.loads(line)["event"] for line in out.splitlines() if line.startswith("{")]
+    assert events[0] == "sim_started" and "sim_scenario_ended" in events
     assert events[-1] == "simulate_exited"
