@@ -3,13 +3,15 @@
 
 # The drone link.
 drone:
+  # Which drone flies: `ardrone2` (Parrot AR.Drone 2.0) or `tello` (DJI/Ryze Tello, SDK 1.3 to 3.0). `tello` changes the defaults of `host` (192.168.10.1), the ports (8889/8890/11111) and `vision.camera` (960x720, 82.6°). Default: ardrone2.
+  model: ardrone2
   # Drone IP address, or `sim` to start the built-in simulator on loopback. Default: 192.168.1.1.
   host: 192.168.1.1
-  # UDP port for AT commands. Default: 5556.
+  # UDP port for AT commands (Tello: the SDK command port). Default: 5556.
   at_port: 5556
-  # UDP port for navdata. Default: 5554.
+  # UDP port for navdata (Tello: the local state port). Default: 5554.
   navdata_port: 5554
-  # TCP port for the PaVE/H.264 video stream. Default: 5555.
+  # TCP port for the PaVE/H.264 video stream (Tello: the local UDP video port). Default: 5555.
   video_port: 5555
   # TCP port for the configuration dump. Default: 5559.
   control_port: 5559

@@ -49,16 +49,54 @@ class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True)
 
 
+DroneModel = Literal["ardrone2", "tello"]
+
+#: What ``drone.model: tello`` changes when the file does not set it (the Tello SDK's address and
+#: ports: command 8889 on the drone, state 8890 and video 11111 on this host).
+TELLO_DRONE_DEFAULTS: dict[str, Any] = {
+    "host": "192.168.10.1",
+    "at_port": 8889,
+    "navdata_port": 8890,
+    "video_port": 11111,
+}
+#: The Tello's camera: 960x720 and an 82.6° diagonal field of view (DJI's figure).
+TELLO_CAMERA_DEFAULTS: dict[str, Any] = {"width_px": 960, "height_px": 720, "diagonal_fov_deg": 82.6}
+
+
+def _with_defaults(data: Any, defaults: dict[str, Any]) -> Any:
+    """``data`` (a section as read) with ``defaults`` under the keys it does not set."""
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        return data  # pydantic reports the wrong type
+    return {**defaults, **data}
+
+
 class DroneConfig(_Model):
     """Where the drone is and how we talk to it."""
 
+    model: DroneModel = Field(
+        "ardrone2",
+        description="Which drone flies: `ardrone2` (Parrot AR.Drone 2.0) or `tello` (DJI/Ryze Tello, "
+        "SDK 1.3 to 3.0). `tello` changes the defaults of `host` (192.168.10.1), the ports "
+        "(8889/8890/11111) and `vision.camera` (960x720, 82.6°).",
+    )
     host: str = Field(
         "192.168.1.1",
         description="Drone IP address, or `sim` to start the built-in simulator on loopback.",
     )
-    at_port: int = Field(5556, ge=1, le=65535, description="UDP port for AT commands.")
-    navdata_port: int = Field(5554, ge=1, le=65535, description="UDP port for navdata.")
-    video_port: int = Field(5555, ge=1, le=65535, description="TCP port for the PaVE/H.264 video stream.")
+    at_port: int = Field(
+        5556, ge=1, le=65535, description="UDP port for AT commands (Tello: the SDK command port)."
+    )
+    navdata_port: int = Field(
+        5554, ge=1, le=65535, description="UDP port for navdata (Tello: the local state port)."
+    )
+    video_port: int = Field(
+        5555,
+        ge=1,
+        le=65535,
+        description="TCP port for the PaVE/H.264 video stream (Tello: the local UDP video port).",
+    )
     control_port: int = Field(5559, ge=1, le=65535, description="TCP port for the configuration dump.")
     command_rate_hz: float = Field(
         30.0, ge=5.0, le=100.0, description="Rate of the AT command loop, in Hz (the SDK uses about 30)."
@@ -118,6 +156,13 @@ class DroneConfig(_Model):
         3000, ge=500, le=100000, description="Drone-side altitude limit (`control:altitude_max`), in mm."
     )
     outdoor: bool = Field(False, description="Fly with the outdoor limits (`control:outdoor`).")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _model_defaults(cls, data: Any) -> Any:
+        if isinstance(data, dict) and data.get("model") == "tello":
+            return _with_defaults(data, TELLO_DRONE_DEFAULTS)
+        return data
 
 
 class VideoConfig(_Model):
@@ -651,6 +696,23 @@ class Settings(_Model):
     simulator: SimulatorConfig = Field(default_factory=SimulatorConfig, description="Simulator.")
     console: ConsoleConfig = Field(default_factory=ConsoleConfig, description="Operator console.")
     record: RecordConfig = Field(default_factory=RecordConfig, description="Flight recorder.")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _tello_camera(cls, data: Any) -> Any:
+        """``drone.model: tello``: the camera defaults are the Tello's (keys set in the file win)."""
+        if not isinstance(data, dict):
+            return data
+        drone = data.get("drone")
+        if not isinstance(drone, dict) or drone.get("model") != "tello":
+            return data
+        vision = data.get("vision")
+        if vision is None:
+            vision = {}
+        if not isinstance(vision, dict):
+            return data
+        camera = _with_defaults(vision.get("camera"), TELLO_CAMERA_DEFAULTS)
+        return {**data, "vision": {**vision, "camera": camera}}
 
 
 @dataclass(frozen=True)

@@ -134,3 +134,33 @@ def test_readme_config_table_is_current() -> None:
     )
     for key, *_ in iter_fields():
         assert f"`{key}`" in text
+
+
+def test_drone_model_tello_brings_its_defaults() -> None:
+    s = parse_settings({"drone": {"model": "tello"}})
+    d = s.drone
+    assert (d.model, d.host, d.at_port, d.navdata_port, d.video_port) == (
+        "tello",
+        "192.168.10.1",
+        8889,
+        8890,
+        11111,
+    )
+    cam = s.vision.camera
+    assert (cam.width_px, cam.height_px, cam.diagonal_fov_deg) == (960, 720, 82.6)
+    assert Settings().drone.model == "ardrone2" and Settings().vision.camera.width_px == 640
+
+
+def test_drone_model_tello_keys_in_the_file_win() -> None:
+    s = parse_settings(
+        {"drone": {"model": "tello", "host": "10.0.0.7"}, "vision": {"camera": {"diagonal_fov_deg": 80}}}
+    )
+    assert s.drone.host == "10.0.0.7" and s.drone.at_port == 8889
+    assert s.vision.camera.diagonal_fov_deg == 80 and s.vision.camera.width_px == 960
+
+
+def test_drone_model_unknown_names_the_key() -> None:
+    with pytest.raises(ConfigError) as info:
+        parse_settings({"drone": {"model": "mavic"}})
+    (problem,) = info.value.problems
+    assert problem.path == "drone.model" and "'tello'" in problem.expected

@@ -95,7 +95,7 @@ async def _main(
 def run(args: argparse.Namespace) -> int:
     settings = _settings(args)
     scenario = load_scenario(args.scenario) if args.scenario else None
-    model = args.model or getattr(settings.drone, "model", "ardrone2")
+    model = args.model or settings.drone.model
     ports: SimPorts | TelloPorts | None
     if model == "tello":
         ports = TelloPorts.parse(args.ports) if args.ports else TelloPorts.from_settings(settings)

@@ -62,7 +62,7 @@ class TelloPorts:
     def from_settings(cls, settings: Settings) -> TelloPorts:
         """The config's Tello ports (``drone.model: tello`` sets their defaults), else the SDK's."""
         d = settings.drone
-        if getattr(d, "model", "ardrone2") != "tello":
+        if d.model != "tello":
             return cls()
         return cls(d.at_port, d.navdata_port, d.video_port)
 
