@@ -23,8 +23,12 @@ $(STAMP): $(BIN)/python pyproject.toml
 models: $(STAMP)
 	$(BIN)/gesture-daemon fetch-models
 
+# make run DRONE=tello: the same demo on the simulated Tello (config-tello.yaml)
+DRONE ?= ardrone2
+RUN_CONFIG = $(if $(filter tello,$(DRONE)),config-tello.yaml,config.yaml)
+
 run: $(STAMP) models
-	$(BIN)/gesture-daemon run --simulate --lockstep --scenario scenarios/demo.yaml --config config.yaml --narrate --console --log-file out/demo-log.jsonl
+	$(BIN)/gesture-daemon run --simulate --lockstep --scenario scenarios/demo.yaml --config $(RUN_CONFIG) --narrate --console --log-file out/demo-log.jsonl
 
 test: $(STAMP) models lint typecheck pytest
 

@@ -62,6 +62,7 @@ from gesture_daemon.errors import InternalError
 from gesture_daemon.link.command_loop import CommandLoop
 from gesture_daemon.link.h264 import DecodedFrame, H264Decoder
 from gesture_daemon.link.navdata_link import NavdataLink
+from gesture_daemon.link.tello_link import TelloLink, TelloStateSide, TelloVideoSide
 from gesture_daemon.link.video_link import VideoLink
 from gesture_daemon.logs import get_logger
 from gesture_daemon.recorder.recorder import Recorder, record_root
@@ -218,18 +219,33 @@ class Daemon:
         self.pilot = Pilot(settings)
         self.encoder = AtEncoder()
         # one clock for the links, the pilot and the age gate (a simulator's virtual one in lockstep)
-        self.navdata = NavdataLink.from_config(
-            drone, on_navdata=self._on_navdata, on_bootstrap=self._on_bootstrap, clock=clock
-        )
-        self.command_loop = CommandLoop(
-            drone.host,
-            drone.at_port,
-            drone.command_rate_hz,
-            produce=self._produce,
-            encoder=self.encoder,
-            clock=clock,
-        )
-        self.video = VideoLink.from_config(drone, on_frame=self._on_pave, clock=clock)
+        self.tello: TelloLink | None = None
+        if drone.model == "tello":
+            # The Tello's three parts have the AR.Drone links' shape (link/tello_link.py).
+            self.tello = TelloLink.from_config(
+                drone,
+                decide=self._decide,
+                healthy=self.healthy,
+                on_status=self._on_status,
+                on_frame=self._on_pave,
+                clock=clock,
+            )
+            self.navdata: NavdataLink | TelloStateSide = self.tello.state
+            self.command_loop: CommandLoop = self.tello.commands
+            self.video: VideoLink | TelloVideoSide = self.tello.video
+        else:
+            self.navdata = NavdataLink.from_config(
+                drone, on_navdata=self._on_navdata, on_bootstrap=self._on_bootstrap, clock=clock
+            )
+            self.command_loop = CommandLoop(
+                drone.host,
+                drone.at_port,
+                drone.command_rate_hz,
+                produce=self._produce,
+                encoder=self.encoder,
+                clock=clock,
+            )
+            self.video = VideoLink.from_config(drone, on_frame=self._on_pave, clock=clock)
         self.decoder = H264Decoder()
         self.frame_queue = FrameQueue(settings.video.frame_queue_size)
         self.pool: ClassifierPool | None = None
@@ -281,6 +297,8 @@ class Daemon:
         return folder
 
     def _submit_drone_config(self) -> None:
+        if not isinstance(self.navdata, NavdataLink):
+            return  # a Tello has no CONFIG keys
         d = self.settings.drone
         keys: list[tuple[str, str, bool]] = [
             ("control:altitude_max", str(d.altitude_max_mm), False),
@@ -310,7 +328,8 @@ class Daemon:
     def _on_navdata(self, nav: Navdata, arrival_s: float) -> None:
         self._latest_nav = nav
         self.telemetry.publish("navdata", arrival_s, (nav, arrival_s))
-        self.telemetry.publish("navdata_raw", arrival_s, (self.navdata.latest_raw, arrival_s))
+        if isinstance(self.navdata, NavdataLink):
+            self.telemetry.publish("navdata_raw", arrival_s, (self.navdata.latest_raw, arrival_s))
         demo = nav.demo
         if demo is None:
             status = DroneStatus.from_navdata(nav.state)
@@ -318,6 +337,10 @@ class Daemon:
             status = DroneStatus.from_navdata(
                 nav.state, demo.ctrl_state, float(demo.battery_pct), float(demo.altitude_mm)
             )
+        self._on_status(status, arrival_s)
+
+    def _on_status(self, status: DroneStatus, arrival_s: float) -> None:
+        """A drone status from either drone's state stream: to the pilot."""
         if self._latest_status is None:
             self.log.info(
                 "drone_found",
@@ -364,22 +387,32 @@ class Daemon:
 
     # ------------------------------------------------------------------------------ the tick
 
-    def _produce(self, now: float) -> list[AtCommand]:
-        """Called by the command loop every tick: what goes to the drone now."""
+    def _decide(self, now: float) -> Decision | None:
+        """The pilot's decision for this tick, with its logs, LEDs and pictures (None: the pilot
+        failed; the caller lands and the daemon ends)."""
         try:
             decision = self.pilot.poll(now)
         except Exception as err:  # a pilot bug: land with what we have, and end the daemon
             self._decision_error = err
             self._stop_event.set()
-            return [at.ref(takeoff=False), at.hover()]
+            return None
         self._last_decision = decision
         self._beats["command_loop"] = now
         self.telemetry.publish("decision", now, decision)
         self._emit_logs(decision, now)
         for led in decision.leds:
-            self._oneshots.append(self._led_command(led))
+            led_command = self._led_command(led)  # logged on either drone (a Tello has no LEDs)
+            if self.tello is None:
+                self._oneshots.append(led_command)
         if decision.picture is not None:
             self._save_picture_soon(decision.picture, now)
+        return decision
+
+    def _produce(self, now: float) -> list[AtCommand]:
+        """Called by the AR.Drone command loop every tick: what goes to the drone now."""
+        decision = self._decide(now)
+        if decision is None:
+            return [at.ref(takeoff=False), at.hover()]
         if decision.ready and not decision.shutting_down and not (decision.keepalive and self.healthy(now)):
             return []  # withhold the keep-alive; queued CONFIGs stay queued for a healthy tick
         commands = self.navdata.pending_commands()
@@ -785,6 +818,9 @@ class Daemon:
     async def _last_ditch_land(self) -> None:
         """The core died: blast land commands from a fresh socket for a moment."""
         d = self.settings.drone
+        if self.tello is not None:
+            await self._last_ditch_land_tello()
+            return
         encoder = AtEncoder()
         try:
             with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:
@@ -792,6 +828,16 @@ class Daemon:
                     for dgram in encoder.encode([at.ref(takeoff=False), at.hover()], self._clock()):
                         sock.sendto(dgram, (d.host, d.at_port))
                     await asyncio.sleep(1.0 / d.command_rate_hz)
+        except OSError as err:
+            self.log.error("last_ditch_land_failed", error=str(err))
+
+    async def _last_ditch_land_tello(self) -> None:
+        d = self.settings.drone
+        try:
+            with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:
+                for _ in range(10):
+                    sock.sendto(b"land", (d.host, d.at_port))
+                    await asyncio.sleep(0.2)
         except OSError as err:
             self.log.error("last_ditch_land_failed", error=str(err))
 

@@ -119,7 +119,7 @@ async def _main(
 ) -> tuple[int, dict[str, Any]]:
     from gesture_daemon.daemon import Daemon
 
-    simulator = None
+    simulator: Any = None
     simulate = args.simulate or settings.drone.host == "sim"
     if args.scenario is not None and not simulate:
         raise UserInputError("--scenario needs --simulate (or drone.host: sim)")
@@ -139,15 +139,18 @@ async def _main(
         camera = camera_from_args(args)
         from gesture_daemon.sim.lockstep import Lockstep
 
-        simulator = Simulator(
-            settings,
-            scenario,
-            SimPorts.free(),
-            camera_factory=camera,
-            lockstep=Lockstep(speed=args.lockstep_speed) if args.lockstep else False,
-        )
-        await simulator.start()
-        settings = _with_sim_ports(settings, simulator.ports)
+        lockstep = Lockstep(speed=args.lockstep_speed) if args.lockstep else False
+        if settings.drone.model == "tello":
+            from gesture_daemon.sim.tello_server import start_for_daemon
+
+            simulator, settings = await start_for_daemon(
+                settings, scenario, camera_factory=camera, lockstep=lockstep
+            )
+        else:
+            ardrone = Simulator(settings, scenario, SimPorts.free(), camera_factory=camera, lockstep=lockstep)
+            await ardrone.start()
+            simulator = ardrone
+            settings = _with_sim_ports(settings, ardrone.ports)
     try:
         daemon = Daemon(
             settings,

@@ -186,11 +186,14 @@ class CommandLoop:
 
     def tick(self, now: float) -> int:
         """Run one tick at ``now``: produce, encode, send. Returns the number of datagrams sent."""
+        self._count_tick(now)
+        return self._send(self._produce(now), now)
+
+    def _count_tick(self, now: float) -> None:
         if self._last_tick is not None:
             self._periods.append(now - self._last_tick)
         self._last_tick = now
         self.ticks += 1
-        return self._send(self._produce(now), now)
 
     async def run(self) -> None:
         """Tick on schedule until ``stop()`` or cancellation; closes the socket on the way out."""

@@ -17,6 +17,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import functools
+import socket
 from dataclasses import dataclass
 from typing import Any
 
@@ -29,6 +30,7 @@ from gesture_daemon.sim.simulator import SimPorts, Simulator
 from gesture_daemon.sim.tello_drone import STATE_PERIOD_S, TelloFirmware
 from gesture_daemon.sim.video_encoder import EncodedFrame, H264Encoder, VideoMode
 from gesture_daemon.sim.video_server import BEHIND_DEG, FPS, FrameSource, _render_and_encode
+from gesture_daemon.synth.camera import DEFAULT_DIAGONAL_FOV_DEG
 from gesture_daemon.tello.video import packetize
 
 GOP = 30
@@ -114,6 +116,10 @@ class TelloSimulator(Simulator):
         self.video_datagrams_sent = 0
         self.video_units_sent = 0
         self._delayed = 0
+
+    @property
+    def video_mode(self) -> VideoMode:
+        return self._video_mode_tello
 
     @property
     def tello_ports(self) -> TelloPorts:
@@ -298,3 +304,37 @@ class TelloSimulator(Simulator):
                     pending.add_done_callback(lambda _f: enc.close())
                 else:
                     encoder.close()
+
+
+def _free_udp_port(host: str) -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind((host, 0))
+        return int(s.getsockname()[1])
+
+
+async def start_for_daemon(
+    settings: Settings, scenario: Scenario | None, **kwargs: Any
+) -> tuple[TelloSimulator, Settings]:
+    """A started Tello simulator on free loopback ports, and ``settings`` pointing the daemon at it
+    (``drone.host`` the bind address, the command port the simulator's, state and video ports the
+    free ones the simulator sends to, and the camera model the simulator films with: the operator
+    renderer's lens, ``synth.camera.DEFAULT_DIAGONAL_FOV_DEG``, at 960x720; a real Tello's is
+    82.6°). ``kwargs`` go to ``TelloSimulator``."""
+    host = settings.simulator.bind
+    ports = TelloPorts(0, _free_udp_port(host), _free_udp_port(host))
+    sim = TelloSimulator(settings, scenario, ports, **kwargs)
+    await sim.start()
+    p = sim.tello_ports
+    drone = settings.drone.model_copy(
+        update={"host": host, "at_port": p.command, "navdata_port": p.state, "video_port": p.video}
+    )
+    mode = sim.video_mode
+    camera = settings.vision.camera.model_copy(
+        update={
+            "width_px": mode.display_width,
+            "height_px": mode.display_height,
+            "diagonal_fov_deg": DEFAULT_DIAGONAL_FOV_DEG,
+        }
+    )
+    vision = settings.vision.model_copy(update={"camera": camera})
+    return sim, settings.model_copy(update={"drone": drone, "vision": vision})

@@ -24,6 +24,7 @@ from gesture_daemon.logs import configure_logging
 from gesture_daemon.sim.lockstep import DEFAULT_MAX_PAUSE_S, Lockstep
 from gesture_daemon.sim.scenario import parse_scenario
 from gesture_daemon.sim.simulator import SimPorts, Simulator
+from gesture_daemon.sim.tello_server import start_for_daemon
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -98,18 +99,21 @@ async def fly(
     settings = settings or settings_for(tmp_path)
     stream = io.StringIO()
     configure_logging("info", "json", stream=stream)
-    sim = Simulator(
-        settings,
-        parse_scenario(scenario),
-        SimPorts.free(),
-        camera_factory=camera_factory,
-        lockstep=Lockstep(lockstep_max_pause_s, speed=math.inf) if lockstep else False,
-    )
-    await sim.start()
+    sim_kwargs: dict[str, Any] = {
+        "camera_factory": camera_factory,
+        "lockstep": Lockstep(lockstep_max_pause_s, speed=math.inf) if lockstep else False,
+    }
+    sim: Simulator
+    if settings.drone.model == "tello":
+        sim, settings = await start_for_daemon(settings, parse_scenario(scenario), **sim_kwargs)
+    else:
+        sim = Simulator(settings, parse_scenario(scenario), SimPorts.free(), **sim_kwargs)
+        await sim.start()
+        settings = _with_sim_ports(settings, sim.ports)
     samples: list[dict[str, Any]] = []
     try:
         daemon = daemon_class(
-            _with_sim_ports(settings, sim.ports),
+            settings,
             simulator=sim,
             recognizer_factory=recognizer_factory,
             clock=sim.clock,
