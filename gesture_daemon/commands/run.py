@@ -141,8 +141,10 @@ async def _main(
 
         lockstep = Lockstep(speed=args.lockstep_speed) if args.lockstep else False
         if settings.drone.model == "tello":
-            from gesture_daemon.sim.tello_server import start_for_daemon
+            from gesture_daemon.sim.tello_server import LOCKSTEP_MAX_PAUSE_S, start_for_daemon
 
+            if args.lockstep:
+                lockstep = Lockstep(LOCKSTEP_MAX_PAUSE_S, speed=args.lockstep_speed)
             simulator, settings = await start_for_daemon(
                 settings, scenario, camera_factory=camera, lockstep=lockstep
             )

@@ -38,6 +38,9 @@ TELLO_VIDEO = VideoMode(
     codec=0, display_width=960, display_height=720, encoded_width=960, encoded_height=720, stream_id=0
 )
 MAX_DELAYED = 256
+#: Real seconds a 960x720 frame may hold the lockstep clock: the landmark search over a picture that
+#: size can take longer than ``sim.lockstep.DEFAULT_MAX_PAUSE_S`` on a busy machine.
+LOCKSTEP_MAX_PAUSE_S = 60.0
 
 
 @dataclass(frozen=True)

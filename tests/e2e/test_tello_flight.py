@@ -15,6 +15,7 @@ from pathlib import Path
 from gesture_daemon.config import Settings
 from gesture_daemon.daemon import Daemon
 from gesture_daemon.sim.simulator import Simulator
+from gesture_daemon.sim.tello_server import LOCKSTEP_MAX_PAUSE_S
 
 from .harness import fly, settings_for
 
@@ -38,7 +39,11 @@ def tello(tmp_path: Path) -> Settings:
 
 async def test_tello_takes_off_flies_left_and_lands(tmp_path: Path) -> None:
     flight = await fly(
-        tmp_path, TAKEOFF_LEFT_LAND, settings=tello(tmp_path), timeout_s=120, lockstep_max_pause_s=60
+        tmp_path,
+        TAKEOFF_LEFT_LAND,
+        settings=tello(tmp_path),
+        timeout_s=120,
+        lockstep_max_pause_s=LOCKSTEP_MAX_PAUSE_S,
     )
     assert flight.exit_code == 0
     accepted = flight.accepted()
@@ -63,7 +68,12 @@ async def test_sigterm_lands_the_tello(tmp_path: Path) -> None:
 
     scenario = {"end": 90, "steps": [{"at": 0.5, "gesture": "palm", "hold": 1.8}]}
     flight = await fly(
-        tmp_path, scenario, settings=tello(tmp_path), during=during, timeout_s=90, lockstep_max_pause_s=60
+        tmp_path,
+        scenario,
+        settings=tello(tmp_path),
+        during=during,
+        timeout_s=90,
+        lockstep_max_pause_s=LOCKSTEP_MAX_PAUSE_S,
     )
     assert flight.exit_code == 0
     assert flight.samples[-1]["phase"] == "landed"
