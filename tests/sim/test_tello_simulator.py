@@ -140,6 +140,6 @@ async def test_auto_land_after_fifteen_silent_seconds(client: TelloClient) -> No
         snap = await sim.wait_for(lambda snap: snap["phase"] == "landed", 40.0)
         assert snap["tello"]["auto_lands"] == 1
         (event,) = [e for e in sim.events if e["event"] == "sim_tello_auto_land"]
-        assert 15.0 <= event["t_s"] - t0 <= 15.1
+        assert 14.999 <= event["t_s"] - t0 <= 15.1  # event times are rounded to 0.1 ms
     finally:
         await sim.stop()
