@@ -5,7 +5,8 @@ Owns: writing a random-flight scenario of any length (``random_flight.make_scena
 ``BATTERY_SWAP_S`` so the flight never lands for a flat battery), running
 ``gesture-daemon run --simulate --scenario ...`` as a child process, and printing its resident
 memory (RSS), open files and threads every minute; at the end RSS by ten minutes, the growth over
-the last half of the run and the spread of open files and threads. With ``--tracemalloc M`` the
+the last half of the run (end against middle, and the least-squares trend over that half, which
+one noisy sample cannot sway) and the spread of open files and threads. With ``--tracemalloc M`` the
 child also compares tracemalloc snapshots every M minutes and writes the allocation sites that grew
 most (``tracemalloc.txt`` in ``--out``). Must not: change the daemon (it runs as a user would run it).
 
@@ -94,13 +95,18 @@ def summarize(samples: list[dict[str, float]]) -> dict[str, Any]:
     mid = min(samples, key=lambda s: abs(s["minute"] - half))
     growth = (last["rss_mb"] - mid["rss_mb"]) / mid["rss_mb"] * 100.0
     later = [s for s in samples if s["minute"] >= half]
+    xs, ys = [s["minute"] for s in later], [s["rss_mb"] for s in later]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    var = sum((x - mx) ** 2 for x in xs)
+    slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys, strict=True)) / var if var else 0.0
     return {
         "minutes": last["minute"],
         "rss_mb_by_10_min": by_ten,
         "rss_mb_last": last["rss_mb"],
         "rss_growth_last_half_pct": round(growth, 2),
         "rss_growth_last_half_from": mid["minute"],
-        "rss_mb_max_last_half": max(s["rss_mb"] for s in later),
+        "rss_mb_min_max_last_half": [min(ys), max(ys)],
+        "rss_trend_last_half_pct": round(slope * (xs[-1] - xs[0]) / my * 100.0, 2) if my else 0.0,
         "open_files_min_max": [min(s["open_files"] for s in samples), max(s["open_files"] for s in samples)],
         "open_files_last_half_min_max": [
             min(s["open_files"] for s in later),
