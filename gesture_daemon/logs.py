@@ -78,6 +78,11 @@ def output_for(stream: IO[str], max_lines: int = DEFAULT_MAX_LINES) -> IO[str]:
     return cast(IO[str], writer)
 
 
+def flush_outputs(timeout_s: float = 5.0) -> bool:
+    """Wait until the queued writers have written every line (True), or ``timeout_s`` passes."""
+    return all(w.drain(timeout_s) for w in list(_writers.values()))
+
+
 def close_outputs(timeout_s: float = 2.0) -> None:
     """Write out what the queued writers hold (each waits at most ``timeout_s``) and stop them.
 

@@ -127,9 +127,11 @@ async def test_search_finds_an_operator_who_stepped_out_and_lands_when_they_stay
     # The second time they leave on the left and nobody is found: the latched landing follows
     # operator_lost_land_s (14 s) after the last sighting (the release comes up to a second after it).
     # Whether a search turn runs first depends on where in the picture the hand was last seen.
-    released = flight.events("gesture_released")[-1]
     lands = [e for e in flight.events("failsafe_triggered") if e["rule"] == "operator_lost_land"]
     assert lands and lands[0]["action"] == "land"
+    # the last release before the landing (the operator, standing far off once the drone has turned
+    # back, may be glimpsed again while it lands: the latched landing ignores that)
+    released = [e for e in flight.events("gesture_released") if _t(e) < _t(lands[0])][-1]
     unseen = lands[0]["control_time_s"] - released["control_time_s"]
     assert 14.0 - 1.5 < unseen <= 14.0 + 0.1, unseen
     after = [p["phase"] for p in flight.samples if p["unix_s"] >= _t(lands[0])]

@@ -11,7 +11,7 @@ from typing import IO
 import pytest
 import structlog
 
-from gesture_daemon.logs import configure_logging, get_logger, stdout_is_journal
+from gesture_daemon.logs import configure_logging, flush_outputs, get_logger, stdout_is_journal
 
 
 @pytest.fixture(autouse=True)
@@ -39,6 +39,7 @@ def emit_all(f: IO[str]) -> list[str]:
     log.info("probe_info", n=1)
     log.warning("probe_warning")
     log.error("probe_error")
+    assert flush_outputs()  # the lines go through the log's writer thread
     f.flush()
     f.seek(0)
     return f.read().splitlines()

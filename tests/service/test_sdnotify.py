@@ -363,7 +363,7 @@ async def test_pinger_is_inactive_without_socket_or_period(
 
 def test_logs_follow_logging_set_up_after_the_notifier(tmp_path: Path) -> None:
     # The daemon may build its Notifier before configure_logging (and reconfigure on SIGHUP).
-    from gesture_daemon.logs import configure_logging
+    from gesture_daemon.logs import configure_logging, flush_outputs
 
     folder = tmp_path if len(str(tmp_path)) < 90 else Path(tempfile.mkdtemp(prefix="sdn"))
     n = Notifier(str(folder / "absent.sock"))
@@ -372,6 +372,7 @@ def test_logs_follow_logging_set_up_after_the_notifier(tmp_path: Path) -> None:
         with open(tmp_path / "log.jsonl", "w+", encoding="utf-8") as f:
             configure_logging(level="info", fmt="json", stream=f)
             assert not n.ready()
+            assert flush_outputs()  # the line goes through the log's writer thread
             f.flush()
             f.seek(0)
             record = json.loads(f.read().splitlines()[-1])

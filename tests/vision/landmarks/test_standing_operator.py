@@ -1,8 +1,9 @@
 """The operator standing between gestures, hands down, as the simulator draws them: no gesture.
 
 The commonest frame a drone sees is its operator with the hands down. The landmark models read the
-small face on its neck as an open hand (presence above 0.9) at some distances; the face veto drops
-such a find, so the video path reports nothing.
+small face on its neck as an open hand (presence above 0.9) at some distances and the rules call it
+a palm; the face veto drops such a find (and the shape classifier rejects it too), so the video
+path reports nothing.
 """
 
 from __future__ import annotations
@@ -16,9 +17,10 @@ from gesture_daemon.vision.landmarks.recognizer import LandmarkRecognizer
 FRAMES = 200  # more than one pass of the search schedule (its position is shared by the process)
 
 
-def _reported(veto: bool, distance_m: float) -> list[str]:
+def _reported(veto: bool, distance_m: float, decision: str = "both") -> list[str]:
     cam = OperatorCamera(640, 360, seed=7)
-    rec = LandmarkRecognizer(VisionConfig(backend="landmarks", landmarks=LandmarksConfig(face_veto=veto)))
+    landmarks = LandmarksConfig(face_veto=veto, decision=decision)
+    rec = LandmarkRecognizer(VisionConfig(backend="landmarks", landmarks=landmarks))
     out = []
     for i in range(FRAMES):
         d = rec.recognize(cam.frame("none", "well_lit", "clear", distance_m, i / 30))
@@ -32,9 +34,11 @@ def test_an_operator_with_the_hands_down_is_no_gesture(distance_m: float) -> Non
     assert _reported(True, distance_m) == []
 
 
-def test_without_the_face_veto_the_face_reads_as_a_palm() -> None:
-    """What the veto is for (and that the standing operator really shows a face to the models)."""
-    assert "palm" in _reported(False, 2.5)
+def test_without_the_face_veto_the_rules_read_the_face_as_a_palm() -> None:
+    """What the veto is for (and that the standing operator really shows a face to the models): the
+    rules alone take the face for a palm; the face veto drops it before any decision."""
+    assert "palm" in _reported(False, 2.5, decision="rules")
+    assert _reported(True, 2.5, decision="rules") == []
 
 
 def test_the_camera_can_still_show_an_empty_picture() -> None:
