@@ -11,7 +11,8 @@ size, session), never by asking a recognizer which ones it gets right:
 - five palms and five fists whose hand is 110-250 px tall once fitted to 640x360, one session after
   another (the camera rehearsal flight).
 
-Usage: ``python tests/data/make_hands_real_subset.py --hands ../shared/data/hands-real``.
+Usage: ``python tests/data/make_hands_real_subset.py --hands DIR``, DIR being the full hands-real set
+(the project keeps it beside the checkout for tuning; it is never a test's input).
 """
 
 from __future__ import annotations
