@@ -211,7 +211,7 @@ def virtual(scenario_path: Path, yaw: bool = True) -> dict[str, Any]:
                 commands[str(e.fields["command"])] += 1
             elif e.event == "failsafe_triggered":
                 rules[str(e.fields["rule"])] += 1
-        takeoff = d.takeoff_bit
+        takeoff = d.intent.airborne
         m = d.motion
         pcmd = Pcmd() if m is None else Pcmd(True, m[0], m[1], m[2], m[3])
         flying = st.phase in (Phase.HOVERING, Phase.FLYING)

@@ -57,7 +57,7 @@ from gesture_daemon.control.events import (
     ShutdownRequested,
     VideoFrameSeen,
 )
-from gesture_daemon.control.pilot import Decision, LedRequest, PictureRequest, Pilot
+from gesture_daemon.control.pilot import Decision, Intent, LedRequest, PictureRequest, Pilot
 from gesture_daemon.errors import InternalError
 from gesture_daemon.link.command_loop import CommandLoop
 from gesture_daemon.link.h264 import DecodedFrame, H264Decoder
@@ -439,17 +439,19 @@ class Daemon:
             self.log.error("command_invalid", error=str(err), motion=motion)
             pcmd = at.hover()
             motion = None
-        commands.append(at.ref(takeoff=decision.takeoff_bit, emergency=decision.emergency_bit))
+        takeoff, emergency = decision.intent.airborne, decision.intent is Intent.EMERGENCY
+        commands.append(at.ref(takeoff=takeoff, emergency=emergency))
         commands.append(pcmd)
         # Logged when a bit or an axis changes by a step of 0.1: the centring yaw varies every tick.
         coarse = None if motion is None else tuple(round(v, 1) for v in motion)
-        wire = (decision.takeoff_bit, decision.emergency_bit, coarse)
+        wire = (takeoff, emergency, coarse)
         if wire != self._last_wire:
             self._last_wire = wire
             self.log.info(
                 "drone_command",
-                takeoff_bit=decision.takeoff_bit,
-                emergency_bit=decision.emergency_bit,
+                intent=str(decision.intent),
+                takeoff_bit=takeoff,
+                emergency_bit=emergency,
                 pcmd="hover" if motion is None else [round(v, 3) for v in motion],
                 phase=str(decision.phase),
                 failsafe=str(decision.failsafe),

@@ -12,7 +12,7 @@ Typical use by the daemon, every tick of the 30 Hz command loop::
     pilot.feed(DroneStatus.from_navdata(nav.state, demo.ctrl_state, demo.battery_pct, demo.altitude_mm), now)
     pilot.feed(ClassifierResult(frame_number, gesture, score, distance_m, frame_age_s), now)
     decision = pilot.poll(now)
-    # send AT*REF(decision.takeoff_bit) and AT*PCMD(decision.motion) or hover; emit decision.log
+    # the drone's driver sends decision.intent and decision.motion in its words; emit decision.log
 """
 
 from gesture_daemon.control.events import (
@@ -27,7 +27,7 @@ from gesture_daemon.control.events import (
     VideoFrameSeen,
 )
 from gesture_daemon.control.flight import FlightPhase
-from gesture_daemon.control.pilot import Decision, LedRequest, Motion, PictureRequest, Pilot
+from gesture_daemon.control.pilot import Decision, Intent, LedRequest, Motion, PictureRequest, Pilot
 from gesture_daemon.control.watchdog import FailsafeAction
 
 __all__ = [
@@ -38,6 +38,7 @@ __all__ = [
     "Event",
     "FailsafeAction",
     "FlightPhase",
+    "Intent",
     "LedRequest",
     "LogEvent",
     "Motion",

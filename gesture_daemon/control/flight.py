@@ -1,6 +1,6 @@
-"""The flight state machine: our view of the flight phase and the REF take-off bit it implies.
+"""The flight state machine: our view of the flight phase and whether the drone should be airborne.
 
-Owns: the flight phase (unknown, landed, taking off, flying, landing), the take-off bit, the
+Owns: the flight phase (unknown, landed, taking off, flying, landing), ``wants_airborne``, the
 take-off timeout and the land latch, and the ``flight_state_changed`` log events. Must not: read
 gestures, apply the mapping, evaluate failsafes (the pilot asks for take-off and landing), or
 touch sockets and clocks.
@@ -67,7 +67,7 @@ def is_steady(status: DroneStatus) -> bool:
 
 
 class FlightMachine:
-    """Flight phase and take-off bit; every transition goes through ``_go`` and is logged."""
+    """Flight phase and whether the drone should be airborne; every transition goes through ``_go`` and is logged."""
 
     def __init__(self, takeoff_timeout_s: float) -> None:
         self.takeoff_timeout_s = takeoff_timeout_s
@@ -82,8 +82,8 @@ class FlightMachine:
         """When the drone last started reporting landed (None while it reports airborne)."""
 
     @property
-    def takeoff_bit(self) -> bool:
-        """REF bit 9: high while taking off or flying."""
+    def wants_airborne(self) -> bool:
+        """The drone should be in the air: taking off or flying (the AR.Drone's REF bit 9)."""
         return self.phase in (FlightPhase.TAKING_OFF, FlightPhase.FLYING)
 
     @property

@@ -9,8 +9,10 @@ seconds) to ``feed`` and ``poll`` and carries out the decision.
 Theory of operation
 -------------------
 ``feed(event, now)`` records inputs; ``poll(now)`` decides. Until the first ``DroneStatus`` the
-decision has ``ready=False`` and commands nothing. After it, the take-off bit mirrors the flight
-phase (a drone found flying is kept flying and hovers, disarmed).
+decision has ``ready=False`` and commands nothing. After it, the ``Intent`` mirrors the flight
+phase (a drone found flying is kept flying and hovers, disarmed). The pilot decides in intents
+(stay grounded, take off, fly, land, emergency) and drone-neutral motion; each drone's driver in
+``link/`` turns them into its own wire commands.
 
 Each poll: (1) age the debouncer, (2) time-driven flight transitions, (3) watchdog verdict (a LAND
 verdict requests landing), (4) the operator's command from the stable gesture, (5) the picture
@@ -22,7 +24,7 @@ verdict commands none, and only a NONE verdict lets the operator move.
 Keeping the operator in view (``control.yaw``). Under a NONE or BACK_OFF verdict, in steady flight,
 the yaw law turns the drone toward the operator's bearing (the debouncer's median of the steady
 gesture's results); its yaw is added to whatever else is commanded, and a yaw alone is sent as a
-PCMD with only yaw (a bearing inside the dead band sends plain hover). Anything else (not seen, a
+motion with only yaw (a bearing inside the dead band sends plain hover). Anything else (not seen, a
 failsafe, shutting down) stops the turn at once. With the yaw law on, left/right are an *orbit*:
 besides the roll, the pitch holds the distance the operator had when the hold began
 (``control.yaw.orbit_pitch``), so the drone circles the operator with the camera on them.
@@ -35,11 +37,11 @@ Operator commands (one *episode* = one continuous stable gesture, see ``debounce
 
 | command           | accepted when                                                        | effect |
 |-------------------|----------------------------------------------------------------------|--------|
-| takeoff           | phase LANDED, drone major state LANDED with battery known, no failsafe above NONE and no latch, cooldown over | take-off bit high; disarm |
-| land              | phase TAKING_OFF or FLYING (never refused for cooldown or failsafe)  | take-off bit low, latched until landed |
+| takeoff           | phase LANDED, drone major state LANDED with battery known, no failsafe above NONE and no latch, cooldown over | intent TAKE_OFF; disarm |
+| land              | phase TAKING_OFF or FLYING (never refused for cooldown or failsafe)  | intent LAND, latched until landed |
 | picture           | phase FLYING, no failsafe above NONE, no countdown running, cooldown over | LED countdown, then one ``PictureRequest`` |
-| hover             | phase TAKING_OFF or FLYING                                           | no motion (PCMD flag 0) |
-| left/right/forward/back/standoff | phase FLYING in a steady state, no failsafe above NONE, armed, gesture seen within ``release_hover_s`` | PCMD at ``motion_speed`` |
+| hover             | phase TAKING_OFF or FLYING                                           | no motion (hover) |
+| left/right/forward/back/standoff | phase FLYING in a steady state, no failsafe above NONE, armed, gesture seen within ``release_hover_s`` | motion at ``motion_speed`` |
 
 Gaps (``control.hold_gap_s``, see ``debouncer``). An episode may go unseen for up to ``hold_gap_s``
 without ending, so a take-off, land or picture hold survives a blink of the tracker. Nothing acts on
@@ -60,9 +62,10 @@ ready (so a drone found flying waits for the operator, even one showing a gestur
 frame), when take-off is accepted, when the phase becomes FLYING, when the failsafe action changes
 (trigger or clear), when the operator is lost (``operator_lost``), and on a config reload.
 
-Conventions (AR.Drone PCMD): roll negative = the drone flies to ITS left (the operator, facing the
-drone, sees it move to the operator's right); pitch negative = forward (towards the operator),
-positive = backward; gaz positive = climb; yaw positive = clockwise.
+Motion conventions (the AR.Drone's PCMD ones; every driver maps them to its drone): roll negative =
+the drone flies to ITS left (the operator, facing the drone, sees it move to the operator's right);
+pitch negative = forward (towards the operator), positive = backward; gaz positive = climb; yaw
+positive = clockwise.
 
 Operator requests. ``OperatorRequest`` (the console's Hover and Land buttons) goes through the same
 rules: land is accepted in TAKING_OFF or FLYING and latches like a fist; hover is accepted there
@@ -70,7 +73,7 @@ too and disarms motion (a held motion gesture must be shown afresh); both are re
 while landing and while shutting down; nothing an operator request does can take off.
 
 Shutdown. ``ShutdownRequested`` on the ground (or before navdata) finishes at once; in the air it
-latches landing (take-off bit low from that tick) until the drone reports landed or
+latches landing (intent LAND from that tick) until the drone reports landed or
 ``shutdown.land_timeout_s`` passes, then ``done``. A second request changes nothing.
 """
 
@@ -79,6 +82,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass
+from enum import StrEnum
 
 from gesture_daemon.config import DISCRETE_COMMANDS, MOTION_COMMANDS, Binding, Command, Settings
 from gesture_daemon.control.debouncer import TIME_EPS_S, Debouncer, GestureChange, StableGesture
@@ -102,7 +106,28 @@ from gesture_daemon.control.yaw import YawLaw, YawParams, orbit_pitch, search_ya
 from gesture_daemon.errors import InternalError
 
 Motion = tuple[float, float, float, float]
-"""PCMD (roll, pitch, gaz, yaw), each in [-1, 1]."""
+"""(roll, pitch, gaz, yaw), each in [-1, 1] of the drone's maximum (the conventions above)."""
+
+
+class Intent(StrEnum):
+    """What the pilot wants the drone to do, in no drone's words (a driver maps it to its wire)."""
+
+    GROUNDED = "grounded"
+    """Stay on the ground (nothing flies; before the first status, and after a landing)."""
+    TAKE_OFF = "take_off"
+    """Take off (and keep taking off until the drone reports flying)."""
+    FLY = "fly"
+    """Stay in the air: hover when ``motion`` is None, else move with it."""
+    LAND = "land"
+    """Land now, and keep landing until the drone reports landed."""
+    EMERGENCY = "emergency"
+    """Cut the motors (the pilot never decides it: the drone falls)."""
+
+    @property
+    def airborne(self) -> bool:
+        """The drone should be in the air (taking off or flying)."""
+        return self in (Intent.TAKE_OFF, Intent.FLY)
+
 
 MAX_PENDING_LOGS = 512
 """Log events kept between polls; older ones are dropped (and counted) beyond this."""
@@ -144,12 +169,10 @@ class Decision:
     """False until the first DroneStatus: send nothing but the navdata trigger."""
     keepalive: bool
     """The control layer is healthy: keep the drone's link alive (the daemon may still force False)."""
-    takeoff_bit: bool
-    """AT*REF bit 9, sent every tick."""
-    emergency_bit: bool
-    """AT*REF bit 8; the pilot never sets it (it cuts the motors in flight)."""
+    intent: Intent
+    """What the drone should do (sent every tick by the driver in the drone's own words)."""
     motion: Motion | None
-    """PCMD values with flag 1, or None for hover (PCMD flag 0)."""
+    """The velocities and turn while flying, or None for hover."""
     leds: tuple[LedRequest, ...]
     picture: PictureRequest | None
     log: tuple[LogEvent, ...]
@@ -615,8 +638,7 @@ class Pilot:
             time_s=now,
             ready=ready,
             keepalive=ready and not self._done,
-            takeoff_bit=ready and self._flight.takeoff_bit and not self.shutting_down,
-            emergency_bit=False,
+            intent=self._intent(ready),
             motion=motion,
             leds=leds,
             picture=picture,
@@ -631,6 +653,14 @@ class Pilot:
             shutting_down=self.shutting_down,
             done=self._done,
         )
+
+    def _intent(self, ready: bool) -> Intent:
+        phase = self._flight.phase
+        if ready and self._flight.wants_airborne and not self.shutting_down:
+            return Intent.TAKE_OFF if phase is FlightPhase.TAKING_OFF else Intent.FLY
+        if ready and (phase is FlightPhase.LANDING or (self._flight.wants_airborne and self.shutting_down)):
+            return Intent.LAND
+        return Intent.GROUNDED
 
     # ----------------------------------------------------------------- operator commands
 

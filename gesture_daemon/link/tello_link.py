@@ -38,6 +38,7 @@ from gesture_daemon.ardrone.at import AtCommand
 from gesture_daemon.ardrone.pave import PAVE_HEADER_SIZE, FrameType, PaveFrame, PaveHeader
 from gesture_daemon.config import DroneConfig
 from gesture_daemon.control.events import DroneStatus
+from gesture_daemon.control.pilot import Intent
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.link.command_loop import CommandLoop, resolve_ipv4
 from gesture_daemon.link.tello_status import TelloPhase, TelloStatusTracker
@@ -346,18 +347,19 @@ class TelloLink:
             return self._send()
         self._withheld = False
         phase = self.tracker.phase
-        if decision.emergency_bit:
+        airborne = decision.intent.airborne
+        if decision.intent is Intent.EMERGENCY:
             if not self._emergency_sent:
                 self._emergency_sent = True
                 self._handle(self.matcher.submit(tc.emergency(), now))
         else:
             self._emergency_sent = False
-        if not decision.takeoff_bit:
+        if not airborne:
             if phase in (TelloPhase.TAKING_OFF, TelloPhase.FLYING, TelloPhase.LANDING):
                 self._land(now)
         elif phase is TelloPhase.LANDED and not self._busy("takeoff"):
             self._handle(self.matcher.submit(tc.takeoff(), now))
-        if phase is TelloPhase.FLYING and decision.takeoff_bit:
+        if phase is TelloPhase.FLYING and airborne:
             motion = decision.motion
             self.tracker.moving = motion is not None
             roll, pitch, gaz, yaw = (0.0, 0.0, 0.0, 0.0) if motion is None else motion

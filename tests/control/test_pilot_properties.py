@@ -15,6 +15,7 @@ from gesture_daemon.control import (
     Decision,
     DroneStatus,
     FailsafeAction,
+    Intent,
     Pilot,
     ShutdownRequested,
     VideoFrameSeen,
@@ -128,10 +129,10 @@ class Checker:
         s = self.settings
         speed = s.control.motion_speed
         if not d.ready:
-            assert not d.takeoff_bit and d.motion is None
+            assert not d.intent.airborne and d.motion is None
         if d.shutting_down:
-            assert not d.takeoff_bit
-        assert not d.emergency_bit
+            assert not d.intent.airborne
+        assert d.intent is not Intent.EMERGENCY
         if self.done_seen:
             assert d.done
         self.done_seen = d.done
@@ -159,7 +160,7 @@ class Checker:
                 assert any(
                     b.command is Command.TAKEOFF and b.hold_s <= e.fields["held_s"] + 1e-6 for b in bindings
                 )
-        rising = d.takeoff_bit and (self.prev is None or not self.prev.takeoff_bit)
+        rising = d.intent.airborne and (self.prev is None or not self.prev.intent.airborne)
         if rising:
             took_off = any(e.event == "command_accepted" and e.fields["command"] == "takeoff" for e in d.log)
             mirrored = self.status is not None and self.status.airborne
@@ -215,7 +216,7 @@ def test_random_timelines_only_command_what_the_mapping_allows(
                 c.pilot.feed(ClassifierResult(frame, gesture, 1.0, step.distance_m, step.age_s), now)
             d = c.pilot.poll(now)
             c.check(d)
-            drone.step(d.takeoff_bit, now)
+            drone.step(d.intent.airborne, now)
             now += 1 / 30
         if step.perturb is not None:
             # Back to a coherent toy drone, consistent with what was last reported.

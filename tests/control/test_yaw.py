@@ -143,7 +143,7 @@ class Operator(Timeline):
         d = self.pilot.poll(now)
         self.decisions.append(d)
         self.logs.extend(d.log)
-        self.drone.step(d.takeoff_bit, now)
+        self.drone.step(d.intent.airborne, now)
         self.tick_no += 1
 
     def hold(self, seconds: float, gesture: str | None, bearing_deg: float | None, **kw: float) -> None:
@@ -223,9 +223,9 @@ def test_lost_operator_hover_search_hover_then_latched_landing() -> None:
     land = tl.events("failsafe_triggered", rule="operator_lost_land")
     assert land and land[0].fields["action"] == "land"
     assert land[0].time_s - lost_at == pytest.approx(12.0, abs=0.05)
-    assert tl.last.phase == "landing" and not tl.last.takeoff_bit
+    assert tl.last.phase == "landing" and not tl.last.intent.airborne
     tl.hold(1.0, "palm", 0.0)  # the operator is back: the landing is latched all the same
-    assert not tl.last.takeoff_bit and tl.last.motion is None
+    assert not tl.last.intent.airborne and tl.last.motion is None
     tl.hold(2.0, None, None)
     assert tl.last.phase == "landed"
     assert tl.events("failsafe_cleared", rule="operator_lost_land")
@@ -279,7 +279,7 @@ def test_a_drone_found_flying_waits_without_searching_then_lands() -> None:
     assert all(d.failsafe is FailsafeAction.NONE and d.motion is None for d in tl.decisions[1:])
     tl.hold(1.0, None, None)
     assert tl.events("failsafe_triggered", rule="operator_lost_land")
-    assert not tl.last.takeoff_bit
+    assert not tl.last.intent.airborne
 
 
 def test_an_operator_last_seen_in_the_middle_is_waited_for_not_searched() -> None:

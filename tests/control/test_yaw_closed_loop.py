@@ -92,7 +92,7 @@ class Loop:
             )
         d = self.pilot.poll(now)
         self.decisions.append(d)
-        self._takeoff = d.takeoff_bit
+        self._takeoff = d.intent.airborne
         m = d.motion
         self._pcmd = Pcmd() if m is None else Pcmd(True, m[0], m[1], m[2], m[3])
         self.track.append((now, s.phase.value, bearing, self.model.operator_distance_m(), s.psi_rad))

@@ -119,7 +119,7 @@ class Timeline:
         d = self.pilot.poll(now)
         self.decisions.append(d)
         self.logs.extend(d.log)
-        self.drone.step(d.takeoff_bit, now)
+        self.drone.step(d.intent.airborne, now)
         self.tick_no += 1
         return d
 

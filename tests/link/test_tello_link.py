@@ -15,6 +15,7 @@ import pytest
 
 from gesture_daemon.config import Settings
 from gesture_daemon.control.events import DroneStatus
+from gesture_daemon.control.pilot import Intent
 from gesture_daemon.link.tello_link import TelloLink
 from gesture_daemon.link.tello_status import TelloPhase
 from gesture_daemon.sim.faults import AtLoss
@@ -26,8 +27,7 @@ from gesture_daemon.sim.tello_server import TelloSimulator, start_for_daemon
 class Wants:
     ready: bool = True
     keepalive: bool = True
-    takeoff_bit: bool = False
-    emergency_bit: bool = False
+    intent: Intent = Intent.GROUNDED
     motion: tuple[float, float, float, float] | None = None
     shutting_down: bool = False
 
@@ -81,7 +81,7 @@ async def test_sdk_mode_is_retried_until_answered(rig: Rig) -> None:
 
 async def test_takeoff_rc_and_land(rig: Rig) -> None:
     await until(lambda: rig.link.sdk_mode, 10)
-    rig.wants.takeoff_bit = True
+    rig.wants.intent = Intent.TAKE_OFF
     await until(lambda: rig.link.tracker.phase is TelloPhase.FLYING, 15)
     assert rig.sim.state()["phase"] == "hovering" and rig.statuses[-1].airborne
     x0 = rig.sim.state()["x_m"]
@@ -89,7 +89,7 @@ async def test_takeoff_rc_and_land(rig: Rig) -> None:
     await rig.sim.wait_for(lambda s: s["x_m"] < x0 - 0.3, 5)
     assert rig.link.counters["rc_sent"] > 10
     rig.wants.motion = None
-    rig.wants.takeoff_bit = False
+    rig.wants.intent = Intent.LAND
     await until(lambda: rig.link.tracker.phase is TelloPhase.LANDED, 20)
     assert rig.sim.state()["phase"] == "landed"
     await until(lambda: rig.statuses[-1].landed, 2)  # the next state line says so
@@ -97,7 +97,7 @@ async def test_takeoff_rc_and_land(rig: Rig) -> None:
 
 async def test_withheld_keepalive_zeroes_the_sticks_then_the_drone_lands_itself(rig: Rig) -> None:
     await until(lambda: rig.link.sdk_mode, 10)
-    rig.wants.takeoff_bit = True
+    rig.wants.intent = Intent.TAKE_OFF
     await until(lambda: rig.link.tracker.phase is TelloPhase.FLYING, 15)
     rig.wants.motion = (0.0, -0.4, 0.0, 0.0)  # forward
     await rig.sim.wait_for(lambda s: s["phase"] == "flying", 5)
