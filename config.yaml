@@ -7,11 +7,11 @@ drone:
   model: ardrone2
   # Drone IP address, or `sim` to start the built-in simulator on loopback. Default: 192.168.1.1.
   host: 192.168.1.1
-  # UDP port for AT commands (Tello: the SDK command port). Default: 5556.
-  at_port: 5556
-  # UDP port for navdata (Tello: the local state port). Default: 5554.
-  navdata_port: 5554
-  # TCP port for the PaVE/H.264 video stream (Tello: the local UDP video port). Default: 5555.
+  # The drone's UDP port for commands (AR.Drone: AT commands, 5556; Tello: SDK commands, 8889). Formerly `at_port`, still read with a warning. Default: 5556.
+  command_port: 5556
+  # UDP port of the drone's state stream (AR.Drone: navdata on the drone, 5554; Tello: state lines on this host, 8890). Formerly `navdata_port`, still read with a warning. Default: 5554.
+  state_port: 5554
+  # Video port (AR.Drone: TCP PaVE/H.264 on the drone, 5555; Tello: UDP H.264 on this host, 11111). Default: 5555.
   video_port: 5555
   # TCP port for the configuration dump. Default: 5559.
   control_port: 5559

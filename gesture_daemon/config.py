@@ -55,10 +55,12 @@ DroneModel = Literal["ardrone2", "tello"]
 #: ports: command 8889 on the drone, state 8890 and video 11111 on this host).
 TELLO_DRONE_DEFAULTS: dict[str, Any] = {
     "host": "192.168.10.1",
-    "at_port": 8889,
-    "navdata_port": 8890,
+    "command_port": 8889,
+    "state_port": 8890,
     "video_port": 11111,
 }
+#: The ``drone:`` keys of earlier versions, still read (with a warning naming the new key).
+RENAMED_DRONE_KEYS: dict[str, str] = {"at_port": "command_port", "navdata_port": "state_port"}
 #: The Tello's camera: 960x720 and an 82.6° diagonal field of view (DJI's figure).
 TELLO_CAMERA_DEFAULTS: dict[str, Any] = {"width_px": 960, "height_px": 720, "diagonal_fov_deg": 82.6}
 
@@ -70,6 +72,26 @@ def _with_defaults(data: Any, defaults: dict[str, Any]) -> Any:
     if not isinstance(data, dict):
         return data  # pydantic reports the wrong type
     return {**defaults, **data}
+
+
+def _renamed_keys(data: Any) -> Any:
+    """``data`` (the ``drone:`` section as read) with the old port keys under their new names, each
+    one logged (``config_key_renamed``); an old key beside its new one is an error."""
+    if not isinstance(data, dict) or not any(old in data for old in RENAMED_DRONE_KEYS):
+        return data
+    from gesture_daemon.logs import get_logger  # only when an old file is read
+
+    out = dict(data)
+    for old, new in RENAMED_DRONE_KEYS.items():
+        if old not in out:
+            continue
+        if new in out:
+            raise ValueError(f"`{old}` is the old name of `{new}`: give only `{new}`")
+        out[new] = out.pop(old)
+        get_logger("config").warning(
+            "config_key_renamed", old=f"drone.{old}", new=f"drone.{new}", value=out[new]
+        )
+    return out
 
 
 class DroneConfig(_Model):
@@ -85,17 +107,26 @@ class DroneConfig(_Model):
         "192.168.1.1",
         description="Drone IP address, or `sim` to start the built-in simulator on loopback.",
     )
-    at_port: int = Field(
-        5556, ge=1, le=65535, description="UDP port for AT commands (Tello: the SDK command port)."
+    command_port: int = Field(
+        5556,
+        ge=1,
+        le=65535,
+        description="The drone's UDP port for commands (AR.Drone: AT commands, 5556; Tello: SDK "
+        "commands, 8889). Formerly `at_port`, still read with a warning.",
     )
-    navdata_port: int = Field(
-        5554, ge=1, le=65535, description="UDP port for navdata (Tello: the local state port)."
+    state_port: int = Field(
+        5554,
+        ge=1,
+        le=65535,
+        description="UDP port of the drone's state stream (AR.Drone: navdata on the drone, 5554; "
+        "Tello: state lines on this host, 8890). Formerly `navdata_port`, still read with a warning.",
     )
     video_port: int = Field(
         5555,
         ge=1,
         le=65535,
-        description="TCP port for the PaVE/H.264 video stream (Tello: the local UDP video port).",
+        description="Video port (AR.Drone: TCP PaVE/H.264 on the drone, 5555; Tello: UDP H.264 on "
+        "this host, 11111).",
     )
     control_port: int = Field(5559, ge=1, le=65535, description="TCP port for the configuration dump.")
     command_rate_hz: float = Field(
@@ -160,6 +191,7 @@ class DroneConfig(_Model):
     @model_validator(mode="before")
     @classmethod
     def _model_defaults(cls, data: Any) -> Any:
+        data = _renamed_keys(data)
         if isinstance(data, dict) and data.get("model") == "tello":
             return _with_defaults(data, TELLO_DRONE_DEFAULTS)
         return data

@@ -251,7 +251,7 @@ class Daemon:
             )
             self.command_loop = CommandLoop(
                 drone.host,
-                drone.at_port,
+                drone.command_port,
                 drone.command_rate_hz,
                 produce=self._produce,
                 encoder=self.encoder,
@@ -740,14 +740,14 @@ class Daemon:
         self.log.info(
             "daemon_started",
             drone=self.settings.drone.host,
-            at_port=self.settings.drone.at_port,
-            navdata_port=self.settings.drone.navdata_port,
+            command_port=self.settings.drone.command_port,
+            state_port=self.settings.drone.state_port,
             video_port=self.settings.drone.video_port,
             workers=self.settings.vision.workers,
             worker_kind=self.settings.vision.worker_kind,
         )
         drone = self.settings.drone
-        with run_marker(drone.host, drone.at_port) as marker:
+        with run_marker(drone.host, drone.command_port) as marker:
             if marker is None:
                 self.log.warning("run_marker_unwritable", path=str(own_marker_path()))
             else:
@@ -841,7 +841,7 @@ class Daemon:
             with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:
                 for _ in range(int(2.0 * d.command_rate_hz)):
                     for dgram in encoder.encode([at.ref(takeoff=False), at.hover()], self._clock()):
-                        sock.sendto(dgram, (d.host, d.at_port))
+                        sock.sendto(dgram, (d.host, d.command_port))
                     await asyncio.sleep(1.0 / d.command_rate_hz)
         except OSError as err:
             self.log.error("last_ditch_land_failed", error=str(err))
@@ -851,7 +851,7 @@ class Daemon:
         try:
             with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:
                 for _ in range(10):
-                    sock.sendto(b"land", (d.host, d.at_port))
+                    sock.sendto(b"land", (d.host, d.command_port))
                     await asyncio.sleep(0.2)
         except OSError as err:
             self.log.error("last_ditch_land_failed", error=str(err))

@@ -52,13 +52,13 @@ def test_empty_file_gives_defaults(tmp_path: Path) -> None:
 
 def test_problems_name_key_value_and_expectation(tmp_path: Path) -> None:
     f = tmp_path / "c.yaml"
-    f.write_text("drone:\n  at_port: 70000\n  hots: x\nvision:\n  scale_factor: 0.9\n")
+    f.write_text("drone:\n  command_port: 70000\n  hots: x\nvision:\n  scale_factor: 0.9\n")
     with pytest.raises(ConfigError) as info:
         load_settings(f)
     problems = {p.path: p for p in info.value.problems}
-    assert set(problems) == {"drone.at_port", "drone.hots", "vision.scale_factor"}
-    assert problems["drone.at_port"].value == "70000"
-    assert "65535" in problems["drone.at_port"].expected
+    assert set(problems) == {"drone.command_port", "drone.hots", "vision.scale_factor"}
+    assert problems["drone.command_port"].value == "70000"
+    assert "65535" in problems["drone.command_port"].expected
     assert "no such key" in problems["drone.hots"].expected
     assert "greater than 1" in problems["vision.scale_factor"].expected
 
@@ -103,11 +103,11 @@ def test_check_config_cli(tmp_path: Path, capsys: pytest.CaptureFixture[str]) ->
     out = yaml.safe_load(capsys.readouterr().out)
     assert out["drone"]["host"] == "10.0.0.5"
     bad = tmp_path / "bad.yaml"
-    bad.write_text("drone:\n  at_port: -1\nleds:\n  bogus: 1\n")
+    bad.write_text("drone:\n  command_port: -1\nleds:\n  bogus: 1\n")
     assert main(["check-config", str(bad)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 2
-    assert any("drone.at_port: got -1" in line for line in err)
+    assert any("drone.command_port: got -1" in line for line in err)
     assert any("leds.bogus" in line for line in err)
     assert main(["check-config", str(tmp_path / "missing.yaml")]) == 2
     assert "existing YAML file" in capsys.readouterr().err
@@ -139,7 +139,7 @@ def test_readme_config_table_is_current() -> None:
 def test_drone_model_tello_brings_its_defaults() -> None:
     s = parse_settings({"drone": {"model": "tello"}})
     d = s.drone
-    assert (d.model, d.host, d.at_port, d.navdata_port, d.video_port) == (
+    assert (d.model, d.host, d.command_port, d.state_port, d.video_port) == (
         "tello",
         "192.168.10.1",
         8889,
@@ -155,7 +155,7 @@ def test_drone_model_tello_keys_in_the_file_win() -> None:
     s = parse_settings(
         {"drone": {"model": "tello", "host": "10.0.0.7"}, "vision": {"camera": {"diagonal_fov_deg": 80}}}
     )
-    assert s.drone.host == "10.0.0.7" and s.drone.at_port == 8889
+    assert s.drone.host == "10.0.0.7" and s.drone.command_port == 8889
     assert s.vision.camera.diagonal_fov_deg == 80 and s.vision.camera.width_px == 960
 
 
@@ -164,3 +164,47 @@ def test_drone_model_unknown_names_the_key() -> None:
         parse_settings({"drone": {"model": "mavic"}})
     (problem,) = info.value.problems
     assert problem.path == "drone.model" and "'tello'" in problem.expected
+
+
+# ---------------------------------------------------------------- renamed port keys
+
+
+@pytest.mark.parametrize(
+    ("model", "section", "expected"),
+    [
+        ("ardrone2", {"at_port": 6556, "navdata_port": 6554}, (6556, 6554, 5555)),
+        ("tello", {"at_port": 9889, "navdata_port": 9890}, (9889, 9890, 11111)),
+        ("tello", {"navdata_port": 9890}, (8889, 9890, 11111)),
+    ],
+)
+def test_old_port_keys_still_work_with_a_warning_naming_the_new_key(
+    model: str, section: dict[str, int], expected: tuple[int, int, int]
+) -> None:
+    import structlog
+
+    with structlog.testing.capture_logs() as logs:
+        d = parse_settings({"drone": {"model": model, **section}}).drone
+    assert (d.command_port, d.state_port, d.video_port) == expected
+    renamed = {(e["old"], e["new"]) for e in logs if e["event"] == "config_key_renamed"}
+    assert all(e["log_level"] == "warning" for e in logs if e["event"] == "config_key_renamed")
+    names = {"at_port": "drone.command_port", "navdata_port": "drone.state_port"}
+    assert renamed == {(f"drone.{old}", names[old]) for old in section}
+
+
+def test_new_port_keys_log_no_warning_and_an_old_key_beside_its_new_one_is_refused() -> None:
+    import structlog
+
+    with structlog.testing.capture_logs() as logs:
+        d = parse_settings({"drone": {"command_port": 7000, "state_port": 7001, "video_port": 7002}}).drone
+    assert (d.command_port, d.state_port, d.video_port) == (7000, 7001, 7002)
+    assert not [e for e in logs if e["event"] == "config_key_renamed"]
+    with pytest.raises(ConfigError) as info:
+        parse_settings({"drone": {"at_port": 7000, "command_port": 7000}})
+    assert any("command_port" in str(p) for p in info.value.problems)
+
+
+def test_old_port_keys_in_a_file(tmp_path: Path) -> None:
+    f = tmp_path / "old.yaml"
+    f.write_text("drone:\n  model: tello\n  at_port: 9000\n  navdata_port: 9001\n")
+    d = load_settings(f).drone
+    assert (d.command_port, d.state_port) == (9000, 9001)

@@ -160,7 +160,8 @@ class LinkParams:
     @classmethod
     def from_drone(cls, drone: DroneConfig) -> LinkParams:
         """The same fields from a loaded (validated) ``drone:`` section."""
-        return cls(**{f.name: getattr(drone, f.name) for f in fields(cls)})
+        names = {"at_port": "command_port", "navdata_port": "state_port"}
+        return cls(**{f.name: getattr(drone, names.get(f.name, f.name)) for f in fields(cls)})
 
 
 class Remote:

@@ -71,8 +71,8 @@ def _with_sim_ports(settings: Settings, ports: Any) -> Settings:
     drone = settings.drone.model_copy(
         update={
             "host": settings.simulator.bind,
-            "at_port": ports.at,
-            "navdata_port": ports.navdata,
+            "command_port": ports.at,
+            "state_port": ports.navdata,
             "video_port": ports.video,
             "control_port": ports.control,
         }

@@ -191,7 +191,7 @@ class NavdataLink:
             "local_port": drone.navdata_local_port,
         }
         kwargs.update(overrides)
-        return cls(drone.host, drone.navdata_port, **kwargs)
+        return cls(drone.host, drone.state_port, **kwargs)
 
     # -- lifecycle ----------------------------------------------------------------------------
 

@@ -242,8 +242,8 @@ class TelloLink:
     def from_config(cls, drone: DroneConfig, **kwargs: Any) -> TelloLink:
         return cls(
             drone.host,
-            drone.at_port,
-            drone.navdata_port,
+            drone.command_port,
+            drone.state_port,
             drone.video_port,
             rate_hz=drone.command_rate_hz,
             **kwargs,

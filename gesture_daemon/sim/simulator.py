@@ -78,7 +78,7 @@ class SimPorts:
     @classmethod
     def from_settings(cls, settings: Settings) -> SimPorts:
         d = settings.drone
-        return cls(d.at_port, d.navdata_port, d.video_port, d.control_port)
+        return cls(d.command_port, d.state_port, d.video_port, d.control_port)
 
     @classmethod
     def parse(cls, text: str) -> SimPorts:

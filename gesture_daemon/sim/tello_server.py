@@ -69,7 +69,7 @@ class TelloPorts:
         d = settings.drone
         if d.model != "tello":
             return cls()
-        return cls(d.at_port, d.navdata_port, d.video_port)
+        return cls(d.command_port, d.state_port, d.video_port)
 
     def as_sim_ports(self) -> SimPorts:
         return SimPorts(at=self.command, navdata=self.state, video=self.video, control=0)
@@ -329,7 +329,7 @@ async def start_for_daemon(
     await sim.start()
     p = sim.tello_ports
     drone = settings.drone.model_copy(
-        update={"host": host, "at_port": p.command, "navdata_port": p.state, "video_port": p.video}
+        update={"host": host, "command_port": p.command, "state_port": p.state, "video_port": p.video}
     )
     mode = sim.video_mode
     camera = settings.vision.camera.model_copy(

@@ -222,7 +222,7 @@ async def test_unresolvable_host_is_a_user_error() -> None:
 
 
 def test_from_config_takes_the_drone_section() -> None:
-    cfg = DroneConfig(host="10.0.0.7", navdata_port=6000, navdata_demo=False, navdata_retrigger_s=0.3)
+    cfg = DroneConfig(host="10.0.0.7", state_port=6000, navdata_demo=False, navdata_retrigger_s=0.3)
     link = NavdataLink.from_config(cfg)
     assert (link.host, link.port, link.demo, link.retrigger_s) == ("10.0.0.7", 6000, False, 0.3)
     assert link.config.max_attempts == cfg.config_retries + 1
