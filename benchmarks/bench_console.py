@@ -96,9 +96,9 @@ async def _run(clients: int, seconds: float, max_frame_age_s: float | None) -> d
                 p.terminate()
                 p.wait()
             await sim.stop()
-    periods = daemon.command_loop.period_stats()
-    assert daemon.pool is not None
-    lat = sorted(daemon.pool.stats.latencies_s)
+    periods = daemon.drone.figures().period
+    assert daemon.frames.pool is not None
+    lat = sorted(daemon.frames.pool.stats.latencies_s)
     return {
         "clients": clients,
         "exit_code": code,
@@ -112,7 +112,7 @@ async def _run(clients: int, seconds: float, max_frame_age_s: float | None) -> d
         "process_cpu_pct": round(100 * cpu / wall, 1),
         "frames_encoded_per_s": round((daemon.console.frames_encoded - marks["frames"]) / wall, 1),
         "classifier_latency_p50_ms": round(1000 * lat[len(lat) // 2], 1) if lat else None,
-        "classified": daemon.pool.stats.classified,
+        "classified": daemon.frames.pool.stats.classified,
     }
 
 

@@ -65,9 +65,9 @@ async def _run(kind: str, workers: int, vision: dict[str, Any]) -> dict[str, Any
             events = list(sim.events)
         finally:
             await sim.stop()
-    assert daemon.pool is not None
-    lat = sorted(daemon.pool.stats.latencies_s)
-    periods = daemon.command_loop.period_stats()
+    assert daemon.frames.pool is not None
+    lat = sorted(daemon.frames.pool.stats.latencies_s)
+    periods = daemon.drone.figures().period
     scene = [e for e in events if e["event"] == "sim_scene_changed" and e["gesture"] == "go"]
     moves = [e for e in events if e["event"] == "sim_phase_changed" and e.get("new") == "flying"]
     onset_ms = []
@@ -84,9 +84,9 @@ async def _run(kind: str, workers: int, vision: dict[str, Any]) -> dict[str, Any
         "workers": workers,
         "exit_code": code,
         "frames_decoded": daemon.frames_decoded,
-        "classified": daemon.pool.stats.classified,
-        "dropped_queue": daemon.frame_queue.dropped,
-        "dropped_stale": daemon.pool.stats.stale_dropped,
+        "classified": daemon.frames.pool.stats.classified,
+        "dropped_queue": daemon.frames.queue.dropped,
+        "dropped_stale": daemon.frames.pool.stats.stale_dropped,
         "latency_ms": {"p50": pct(0.5), "p95": pct(0.95), "p99": pct(0.99), "max": pct(1.0)},
         "loop_period_ms": {"p50": round(1000 * periods.p50_s, 2), "p99": round(1000 * periods.p99_s, 2)},
         "onset_to_command_ms": [round(x) for x in onset_ms],

@@ -321,7 +321,10 @@ class TelloLink:
 
     def tick(self, now: float) -> int:
         """One command-loop tick: the pilot's decision to the wire. Returns the datagrams sent."""
-        decision = self._decide(now)
+        return self.apply(self._decide(now), now)
+
+    def apply(self, decision: Any, now: float) -> int:
+        """``decision`` (the pilot's; None: land) to the wire at ``now``. Returns the datagrams sent."""
         self._handle(self.matcher.poll(now))
         if not self.sdk_mode:
             if now >= self._next_sdk_s and self.matcher.waiting is None:

@@ -103,11 +103,12 @@ def test_ctl_link_defaults_are_the_config_defaults() -> None:
     from dataclasses import asdict
 
     from gesture_daemon.commands.ctl import LinkParams
-    from gesture_daemon.config import DroneConfig
+    from gesture_daemon.config import RENAMED_DRONE_KEYS, DroneConfig
 
     params = asdict(LinkParams())
-    assert params == {k: getattr(DroneConfig(), k) for k in params}
-    assert LinkParams.from_drone(DroneConfig(host="10.0.0.9")).host == "10.0.0.9"
+    assert params == {k: getattr(DroneConfig(), RENAMED_DRONE_KEYS.get(k, k)) for k in params}
+    read = LinkParams.from_drone(DroneConfig(host="10.0.0.9", command_port=7000, state_port=7001))
+    assert (read.host, read.at_port, read.navdata_port) == ("10.0.0.9", 7000, 7001)
 
 
 def test_check_config_loads_no_heavy_module(tmp_path: Path) -> None:

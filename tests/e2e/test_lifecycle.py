@@ -42,7 +42,7 @@ async def test_sighup_reloads_a_good_file_and_rejects_a_bad_one(
         os.kill(os.getpid(), signal.SIGHUP)
         await asyncio.sleep(0.5)
         seen["after_bad"] = daemon.pilot.settings.control.cooldown_s
-        seen["link_up"] = daemon.navdata.link_up
+        seen["link_up"] = daemon.drone.report().link_up
         seen["marker"] = json.loads(marker.read_text())
         seen["sim_at_port"] = sim.ports.at
         os.kill(os.getpid(), signal.SIGTERM)
