@@ -1,10 +1,11 @@
 """The daemon: one asyncio process that flies the drone by the operator's gestures.
 
 Owns: wiring the parts together (the drone's driver from ``link.drone.open_drone``, the frame path,
-the pilot, the console, the recorder), the task structure, signals, SIGHUP reloads, the keep-alive
-health rule and sd_notify. Must not: decide what to fly (``control.Pilot`` does), know which drone
-flies or speak its protocol (the driver in ``link/`` does), look at pixels (``vision``), save
-pictures (``pictures``), count the summary (``summary``) or narrate (``narrator``).
+the pilot, the console, the recorder), the two task groups, SIGHUP reloads, the keep-alive health
+rule, sd_notify status lines. Must not: decide what to fly (``control.Pilot`` does), know which
+drone flies or speak its protocol (the driver in ``link/`` does), look at pixels (``vision``),
+sequence start-up, signals and the landing wait (``lifecycle``), save pictures (``pictures``), count
+the summary (``summary``) or narrate (``narrator``).
 
 Theory of operation
 -------------------
@@ -29,7 +30,6 @@ from __future__ import annotations
 
 import asyncio
 import functools
-import signal
 import sys
 import time
 from collections.abc import Callable
@@ -41,6 +41,7 @@ from gesture_daemon.control.events import ConfigReloaded, DroneStatus, OperatorR
 from gesture_daemon.control.pilot import Decision, LedRequest, Pilot
 from gesture_daemon.errors import InternalError
 from gesture_daemon.frame_path import FramePath
+from gesture_daemon.lifecycle import Signals, start_up, wait_for_pilot
 from gesture_daemon.link.drone import Drone, DroneHooks, open_drone
 from gesture_daemon.logs import get_logger
 from gesture_daemon.narrator import Narrator, SimTrack
@@ -57,9 +58,6 @@ HEALTH_STALE_S = 3.0
 
 GIL_SWITCH_INTERVAL_S = 0.001
 """How often CPython hands the GIL to another thread (its default is 5 ms)."""
-
-LAND_MARGIN_S = 2.0
-"""Extra time past ``shutdown.land_timeout_s`` before the daemon gives up waiting for the pilot."""
 
 
 class _Stop(Exception):
@@ -117,6 +115,7 @@ class Daemon:
         self._stop_event = asyncio.Event()
         self._stop_reason = ""
         self._reload_event = asyncio.Event()
+        self._signals = Signals(self.request_stop, self._reload_event.set)
         self._beats: dict[str, float] = {}
         self._last_decision: Decision | None = None
         self._decision_error: BaseException | None = None
@@ -312,27 +311,6 @@ class Daemon:
 
     # ------------------------------------------------------------------------------ running
 
-    def _install_signals(self) -> None:
-        loop = asyncio.get_running_loop()
-        for sig in (signal.SIGTERM, signal.SIGINT):
-            loop.add_signal_handler(sig, self.request_stop, sig.name)
-        loop.add_signal_handler(signal.SIGHUP, self._reload_event.set)
-        loop.add_signal_handler(signal.SIGUSR1, self.dump_tasks)
-
-    def dump_tasks(self) -> None:
-        """SIGUSR1: log every asyncio task with where it is waiting (for a daemon that seems stuck)."""
-        for task in asyncio.all_tasks():
-            frames = task.get_stack(limit=8)
-            where = [
-                f"{f.f_code.co_filename.rsplit('/', 1)[-1]}:{f.f_lineno} {f.f_code.co_name}" for f in frames
-            ]
-            self.log.warning("task_dump", task=task.get_name(), done=task.done(), stack=where)
-
-    def _remove_signals(self) -> None:
-        loop = asyncio.get_running_loop()
-        for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGUSR1):
-            loop.remove_signal_handler(sig)
-
     async def run(self) -> int:
         """Fly until stopped. Returns the process exit code."""
         self.summary.started_s = self._clock()
@@ -341,10 +319,7 @@ class Daemon:
         # The classifier and decoder threads hold the GIL between OpenCV calls; a shorter switch
         # interval than CPython's 5 ms lets the command loop's tick in sooner (lower jitter).
         sys.setswitchinterval(GIL_SWITCH_INTERVAL_S)
-        self.frames.open()
-        await self.drone.start()
-        self._install_signals()
-        self.notifier.ready(self.status_text())
+        await start_up(self.frames, self.drone, self._signals, self.notifier, self.status_text)
         drone = self.settings.drone
         self.log.info(
             "daemon_started",
@@ -373,7 +348,7 @@ class Daemon:
                 self._exit_code = 1
                 await self.drone.last_ditch_land()
             finally:
-                self._remove_signals()
+                self._signals.remove()
                 await self.drone.stop()
         self.summary.ended_s = self._clock()
         self.summary.exit_code = self._exit_code
@@ -423,14 +398,12 @@ class Daemon:
         if self._narrator is not None:
             self._narrator.event(now, "shutdown_started", {"reason": self._stop_reason})
         self.pilot.feed(ShutdownRequested(self._stop_reason), now)
-        deadline = now + self.settings.shutdown.land_timeout_s + LAND_MARGIN_S
-        while self._clock() < deadline:
-            d = self._last_decision
-            if d is not None and d.done:
-                break
-            if d is None and not self.pilot.ready:
-                break
-            await asyncio.sleep(0.05)
+        await wait_for_pilot(
+            self.pilot,
+            lambda: self._last_decision,
+            clock=self._clock,
+            land_timeout_s=self.settings.shutdown.land_timeout_s,
+        )
         landed = self._latest_status is None or self._latest_status.landed
         if self._sim_track is not None:
             self._sim_track.sample(self._clock())  # the track ends with the drone as we leave it
