@@ -36,8 +36,8 @@ from gesture_daemon.control.pilot import Decision, Intent
 from gesture_daemon.errors import InternalError
 from gesture_daemon.link.command_loop import CommandLoop
 from gesture_daemon.link.decoding import DecodePath
-from gesture_daemon.link.drone import DroneHooks, DroneReport, LinkFigures
 from gesture_daemon.link.navdata_link import NavdataLink
+from gesture_daemon.link.neutral import DroneHooks, DroneReport, LinkFigures
 from gesture_daemon.link.video_link import VideoLink
 from gesture_daemon.logs import get_logger
 

@@ -18,7 +18,7 @@ from gesture_daemon.config import Settings
 from gesture_daemon.control.events import DroneStatus
 from gesture_daemon.control.pilot import Decision
 from gesture_daemon.link.decoding import DecodePath
-from gesture_daemon.link.drone import DroneHooks, DroneReport, LinkFigures
+from gesture_daemon.link.neutral import DroneHooks, DroneReport, LinkFigures
 from gesture_daemon.link.tello_link import TelloLink
 from gesture_daemon.logs import get_logger
 
