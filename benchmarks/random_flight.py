@@ -13,7 +13,8 @@ the failsafes. Must not: run the daemon itself (it is a long flight; run it by h
 
 ``virtual`` flies the scenario's gesture steps in virtual time: the real ``Pilot`` on the
 simulator's ``FlightModel`` with an ideal recognizer (the gesture while the operator is inside the
-picture, 0.1 s late; no video, no faults), for the control loop's own figures in seconds.
+picture, 0.1 s late; no video, and of the faults only a battery swap), for the control loop's own
+figures in seconds.
 """
 
 from __future__ import annotations
@@ -100,6 +101,17 @@ def _t(text: str) -> float:
     return datetime.fromisoformat(text.replace("Z", "+00:00")).timestamp()
 
 
+def _by_ten_minutes(times: list[float], duration_s: float | None) -> dict[int, int]:
+    """Accepted commands in each ten minutes of the run, keyed by the minute each ends at (a run
+    shorter than ten minutes has one key, its length rounded up)."""
+    end = max([float(duration_s or 0.0), *times, 0.0])
+    buckets = {10 * (k + 1): 0 for k in range(max(1, math.ceil(end / 600.0)))}
+    for t in times:
+        k = 10 * (min(int(t // 600.0), len(buckets) - 1) + 1)
+        buckets[k] += 1
+    return buckets
+
+
 def report(summary: dict[str, Any], logs: list[dict[str, Any]]) -> dict[str, Any]:
     """The figures of one run (times in seconds from the daemon's start)."""
     track = summary["simulator"]["track"]
@@ -128,6 +140,7 @@ def report(summary: dict[str, Any], logs: list[dict[str, Any]]) -> dict[str, Any
         "reason": summary.get("reason"),
         "commands_accepted": len(accepted),
         "commands": dict(Counter(str(e.get("command")) for e in accepted)),
+        "commands_by_10_min": _by_ten_minutes(times, summary.get("duration_s")),
         "last_command_s": round(times[-1], 1) if times else None,
         "longest_gap_between_commands_s": round(max(gaps), 1) if gaps else None,
         "airborne_s": round(len(airborne) * 0.25, 1),
@@ -177,8 +190,13 @@ def virtual(scenario_path: Path, yaw: bool = True) -> dict[str, Any]:
     bearings: list[float] = []
     for i in range(round(scenario.end_s * hz)):
         t = i / hz
-        scene, _, _ = clock.advance(t)
-        if scene.operator_distance_m is not None:
+        scene, _, due = clock.advance(t)
+        for f in due:  # of the faults only a battery swap (the long soak's) changes the flight here
+            if f.fault == "battery":
+                model.set_battery(f.level_pct)
+        if scene.in_front:
+            model.operator_in_front(scene.operator_distance_m)
+        elif scene.operator_distance_m is not None:
             model.move_operator(scene.operator_distance_m)
         model.step(1.0 / hz, FlightInputs(takeoff=takeoff, pcmd=pcmd))
         if i % every:
@@ -231,6 +249,7 @@ def virtual(scenario_path: Path, yaw: bool = True) -> dict[str, Any]:
         "yaw_law": yaw,
         "commands_accepted": len(accepted),
         "commands": dict(commands),
+        "commands_by_10_min": _by_ten_minutes(accepted, scenario.end_s),
         "last_command_s": round(accepted[-1], 1) if accepted else None,
         "longest_gap_between_commands_s": round(max(gaps), 1) if gaps else None,
         "bearing_abs_p50_deg": round(bearings[len(bearings) // 2], 1) if bearings else None,

@@ -2,7 +2,10 @@
 
 Owns: writing a random-flight scenario of any length (``random_flight.make_scenario`` stretched to
 ``--minutes``, with the same density of gesture steps and link faults, and a fresh battery every
-``BATTERY_SWAP_S`` so the flight never lands for a flat battery), running
+``BATTERY_SWAP_S`` so the flight never lands for a flat battery, and every ``RELAUNCH_S`` the operator
+walking round in front of the drone and showing a palm, which takes a drone that a failsafe landed
+(the operator lost from view, a lasting link fault) off again and only steadies one in the air, so
+commands flow for the whole run), running
 ``gesture-daemon run --simulate --scenario ...`` as a child process, and printing its resident
 memory (RSS), open files and threads every minute; at the end RSS by ten minutes, the growth over
 the last half of the run (end against middle, and the least-squares trend over that half, which
@@ -47,8 +50,14 @@ BATTERY_SWAP_S = 480.0
 12 minutes of flight and the daemon warns at 25 %, so every 8 minutes keeps the flight going."""
 
 
+RELAUNCH_S = 120.0
+RELAUNCH_STEP = {"gesture": "palm", "hold": 1.8, "in_front": True, "operator_distance_m": 1.5}
+"""Palm held 1.8 s: a take-off on the ground (held 1 s), in the air a hover (a picture needs 2 s)."""
+
+
 def long_scenario(minutes: float, seed: int = 13) -> dict[str, Any]:
-    """A random flight of ``minutes``, as dense in steps and faults as the 10-minute one."""
+    """A random flight of ``minutes``, as dense in steps and faults as the 10-minute one; the step
+    nearest every ``RELAUNCH_S`` becomes ``RELAUNCH_STEP``."""
     end_s = minutes * 60.0
     scale = end_s / 600.0
     sc = make_scenario(
@@ -57,6 +66,11 @@ def long_scenario(minutes: float, seed: int = 13) -> dict[str, Any]:
         n_steps=max(1, round(STEPS_PER_10_MIN * scale)),
         n_faults=round(FAULTS_PER_10_MIN * scale),
     )
+    steps = sc["steps"]
+    for t in _every(RELAUNCH_S, end_s):
+        i = min(range(1, len(steps)), key=lambda j: abs(float(steps[j]["at"]) - t), default=None)
+        if i is not None:
+            steps[i] = {"at": steps[i]["at"], **RELAUNCH_STEP}
     swaps = [{"at": t, "fault": "battery", "level_pct": 100.0} for t in _every(BATTERY_SWAP_S, end_s)]
     sc["faults"] = sorted(sc["faults"] + swaps, key=lambda f: float(f["at"]))
     return sc
@@ -234,7 +248,16 @@ def main() -> int:
         logs = [json.loads(line) for line in (args.out / "daemon.jsonl").open()]
         flight = report(json.loads((args.out / "summary.json").read_text()), logs)
         summary["flight"] = {
-            k: flight[k] for k in ("duration_s", "reason", "commands_accepted", "last_command_s", "failsafes")
+            k: flight[k]
+            for k in (
+                "duration_s",
+                "reason",
+                "commands_accepted",
+                "commands_by_10_min",
+                "last_command_s",
+                "longest_gap_between_commands_s",
+                "failsafes",
+            )
         }
     except (OSError, ValueError, KeyError, TypeError, IndexError) as err:
         summary["flight"] = f"no flight report: {err!r}"

@@ -247,6 +247,16 @@ class FlightModel:
         k = distance_m / horizontal
         self._state = replace(s, x_m=s.x_m * k, y_m=s.y_m * k)
 
+    def operator_in_front(self, distance_m: float | None = None) -> None:
+        """The operator walks round to stand on the camera's axis, ``distance_m`` away (default: as
+        far as they stand now); the drone stays where it is and keeps its heading."""
+        s = self._state
+        d = self.operator_distance_m() if distance_m is None else distance_m
+        d = max(d, 0.3)
+        fx, fy = math.sin(s.psi_rad), -math.cos(s.psi_rad)
+        # The operator stays at the origin: the drone's position is what moves in this frame.
+        self._state = replace(s, x_m=-fx * d, y_m=-fy * d)
+
     def operator_steps_aside(self, lateral_m: float) -> None:
         """The operator takes a step of ``lateral_m`` across the drone's view (positive = to the
         drone's right); the drone itself stays where it is, so the operator's bearing changes."""

@@ -18,11 +18,14 @@ A scenario file::
       - {at: 2, gesture: palm, hold: 1.5}   # show palm for 1.5 s, then no gesture
       - {at: 8, gesture: go}                # show go until the next step
       - {at: 12, gesture: none, lighting: dim, operator_distance_m: 1.5}
+      - {at: 20, gesture: palm, hold: 1.8, in_front: true}  # walk round in front of the camera
     faults:
       - {at: 10, fault: navdata_loss, percent: 30, duration: 5}
 
 A step's ``lighting``, ``background`` and ``operator_distance_m`` persist until changed;
-``operator_distance_m`` in a step means the operator walks to that distance from the drone.
+``operator_distance_m`` in a step means the operator walks to that distance from the drone;
+``in_front: true`` means they walk round to stand on the camera's axis (at that distance, or at the
+distance they stand at), as an operator does when the drone has landed facing away from them.
 """
 
 from __future__ import annotations
@@ -71,6 +74,9 @@ class Step(_Model):
     background: Background | None = Field(None, description="Change the background from here on.")
     operator_distance_m: float | None = Field(
         None, gt=0.2, le=20.0, description="The operator walks to this distance from the drone (m)."
+    )
+    in_front: bool = Field(
+        False, description="The operator walks round to stand in front of the drone's camera."
     )
 
 
@@ -156,6 +162,7 @@ class Scene:
     lighting: str
     background: str
     operator_distance_m: float | None  # set only at the moment a step moves the operator
+    in_front: bool = False  # set only at the moment a step walks the operator onto the camera's axis
 
 
 class ScenarioClock:
@@ -181,6 +188,7 @@ class ScenarioClock:
         self._t = max(self._t, t)
         reached: list[Step] = []
         move_to: float | None = None
+        in_front = False
         steps = self.scenario.steps
         while self._step_i < len(steps) and steps[self._step_i].at <= self._t:
             s = steps[self._step_i]
@@ -194,6 +202,7 @@ class ScenarioClock:
                 self._background = s.background
             if s.operator_distance_m is not None:
                 move_to = s.operator_distance_m
+            in_front = in_front or s.in_front
         if self._gesture_until is not None and self._t >= self._gesture_until:
             self._gesture = "none"
             self._gesture_until = None
@@ -201,7 +210,7 @@ class ScenarioClock:
         while self._fault_i < len(self._faults) and self._faults[self._fault_i].at <= self._t:
             due.append(self._faults[self._fault_i])
             self._fault_i += 1
-        return Scene(self._gesture, self._lighting, self._background, move_to), reached, due
+        return Scene(self._gesture, self._lighting, self._background, move_to, in_front), reached, due
 
     def finished(self) -> bool:
         return self._t >= self.scenario.end_s

@@ -564,7 +564,13 @@ class Simulator:
                 background=scene.background,
                 scenario_t_s=round(t, 3),
             )
-        if scene.operator_distance_m is not None:
+        if scene.in_front:
+            self.drone.model.operator_in_front(scene.operator_distance_m)
+            m = self.drone.model
+            self._events.emit(
+                "sim_operator_moved", now, distance_m=round(m.operator_distance_m(), 3), in_front=True
+            )
+        elif scene.operator_distance_m is not None:
             self.drone.model.move_operator(scene.operator_distance_m)
             self._events.emit("sim_operator_moved", now, distance_m=scene.operator_distance_m)
         for f in due:

@@ -249,6 +249,19 @@ def test_operator_walking_changes_the_distance_along_the_line() -> None:
     assert m.operator_bearing_rad() == pytest.approx(0.0, abs=1e-9)
 
 
+def test_the_operator_walks_round_in_front_of_a_drone_that_turned_away() -> None:
+    m = airborne(2.0)
+    run(m, 3.0, FlightInputs(takeoff=True, pcmd=Pcmd(progressive=True, yaw=1.0)))
+    assert abs(m.operator_bearing_rad()) > math.radians(60)  # turned well away from the operator
+    heading, height = m.state.psi_rad, m.state.z_m
+    m.operator_in_front(1.5)
+    assert m.operator_distance_m() == pytest.approx(1.5)
+    assert m.operator_bearing_rad() == pytest.approx(0.0, abs=1e-9)
+    assert (m.state.psi_rad, m.state.z_m) == (heading, height)  # the drone keeps its heading and height
+    m.operator_in_front()  # no distance: where they stand
+    assert m.operator_distance_m() == pytest.approx(1.5)
+
+
 def test_reboot_puts_the_drone_on_the_floor() -> None:
     m = airborne()
     changes = m.reboot()

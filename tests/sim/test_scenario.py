@@ -100,6 +100,24 @@ def test_clock_holds_persists_and_fires_faults() -> None:
     assert sc.end_s == 4.0 and clock.finished()
 
 
+def test_walking_in_front_is_a_moment_and_keeps_the_distance_unless_given() -> None:
+    sc = parse_scenario(
+        {
+            "steps": [
+                {"at": 1, "gesture": "palm", "hold": 1.8, "in_front": True},
+                {"at": 5, "gesture": "none", "in_front": True, "operator_distance_m": 1.5},
+            ]
+        }
+    )
+    clock = ScenarioClock(sc)
+    assert clock.advance(0.5)[0].in_front is False
+    scene = clock.advance(1.0)[0]
+    assert (scene.gesture, scene.in_front, scene.operator_distance_m) == ("palm", True, None)
+    assert clock.advance(2.0)[0].in_front is False  # once, at the step
+    scene = clock.advance(5.0)[0]
+    assert (scene.in_front, scene.operator_distance_m) == (True, 1.5)
+
+
 @pytest.mark.parametrize("name", ["takeoff_land.yaml", "faults.yaml", "demo.yaml"])
 def test_example_scenarios_load(name: str) -> None:
     sc = load_scenario(SCENARIOS / name)
