@@ -59,6 +59,7 @@ from gesture_daemon.control.events import (
 )
 from gesture_daemon.control.pilot import Decision, LedRequest, PictureRequest, Pilot
 from gesture_daemon.errors import InternalError
+from gesture_daemon.kept_list import KeptList
 from gesture_daemon.link.command_loop import CommandLoop
 from gesture_daemon.link.h264 import DecodedFrame, H264Decoder
 from gesture_daemon.link.navdata_link import NavdataLink
@@ -101,9 +102,9 @@ class RunSummary:
     reason: str = ""
     commands: Counter[str] = field(default_factory=Counter)
     refused: Counter[str] = field(default_factory=Counter)
-    failsafes: list[str] = field(default_factory=list)
-    pictures: list[str] = field(default_factory=list)
-    phases: list[str] = field(default_factory=list)
+    failsafes: KeptList = field(default_factory=KeptList)
+    pictures: KeptList = field(default_factory=KeptList)
+    phases: KeptList = field(default_factory=KeptList)
 
     def as_dict(self, daemon: Daemon) -> dict[str, Any]:
         """A JSON-able summary with the pipeline's counters and latencies."""
@@ -127,8 +128,8 @@ class RunSummary:
             "duration_s": round(self.ended_s - self.started_s, 1),
             "commands": dict(self.commands),
             "refused": dict(self.refused),
-            "failsafes": self.failsafes,
-            "flight_phases": self.phases,
+            "failsafes": self.failsafes.as_list(),
+            "flight_phases": self.phases.as_list(),
             "frames": {
                 "received": daemon.video.frames,
                 "decoded": daemon.frames_decoded,
@@ -150,7 +151,7 @@ class RunSummary:
                 "tick_work_p50_ms": ms(tick_work.p50_s, tick_work.count),
                 "tick_work_p99_ms": ms(tick_work.p99_s, tick_work.count),
             },
-            "pictures": self.pictures,
+            "pictures": self.pictures.as_list(),
         }
 
 

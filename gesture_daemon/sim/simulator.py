@@ -28,11 +28,15 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import math
+import threading
 import time
+from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+import numpy.typing as npt
 from pydantic import TypeAdapter
 
 from gesture_daemon.config import Settings
@@ -104,9 +108,45 @@ def operator_style(settings: Settings) -> str:
     return "stylized" if settings.vision.backend == "cascades" else "realistic"
 
 
+class _LockedCamera:
+    """An ``OperatorCamera`` one render at a time: a closing stream's last render (in the executor)
+    may still run when the next client's first one starts, and the camera's caches are not shared
+    across threads otherwise."""
+
+    def __init__(self, camera: OperatorCamera) -> None:
+        self.camera = camera
+        self._lock = threading.Lock()
+
+    def frame(
+        self,
+        gesture: str,
+        lighting: str,
+        background: str,
+        distance_m: float,
+        t_s: float,
+        bearing_deg: float = 0.0,
+    ) -> npt.NDArray[np.uint8]:
+        with self._lock:
+            return self.camera.frame(gesture, lighting, background, distance_m, t_s, bearing_deg)
+
+
+CAMERAS_KEPT = 2
+"""Operator cameras kept for reuse, one per picture size (the AR.Drone's 360p and 720p)."""
+
+
 def _default_camera_factory(seed: int, style: str = "realistic") -> Callable[[int, int], FrameSource]:
+    """One ``OperatorCamera`` per picture size, shared by every video client: a reconnect (a dropped
+    TCP stream, a daemon restart) reuses the rendered backdrops and sprites instead of rendering
+    them again. At most ``CAMERAS_KEPT`` sizes are kept, the least recently used dropped first."""
+    cameras: OrderedDict[tuple[int, int], FrameSource] = OrderedDict()
+
     def make(width: int, height: int) -> FrameSource:
-        return OperatorCamera(width, height, seed, style=style)
+        key = (width, height)
+        camera = cameras.pop(key, None) or _LockedCamera(OperatorCamera(width, height, seed, style=style))
+        cameras[key] = camera
+        while len(cameras) > CAMERAS_KEPT:
+            cameras.popitem(last=False)
+        return camera
 
     return make
 

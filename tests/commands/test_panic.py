@@ -13,6 +13,7 @@ import pytest
 
 from gesture_daemon.commands.ctl import LinkParams
 from gesture_daemon.commands.panic import DEFAULT_AT_PORT, DEFAULT_HOST, LAND_REF, land_target
+from tests.guard import PROCESS_GUARD_S
 
 
 @pytest.mark.parametrize(
@@ -51,7 +52,7 @@ def test_the_land_ref_is_the_protocol_s() -> None:
 def test_the_module_loads_only_the_standard_library() -> None:
     probe = "import sys, json; import gesture_daemon.commands.panic; print(json.dumps(sorted(sys.modules)))"
     done = subprocess.run(
-        [sys.executable, "-c", probe], capture_output=True, text=True, timeout=60, check=True
+        [sys.executable, "-c", probe], capture_output=True, text=True, timeout=PROCESS_GUARD_S, check=True
     )
     ours = [m for m in json.loads(done.stdout) if m.startswith("gesture_daemon")]
     assert ours == ["gesture_daemon", "gesture_daemon.commands", "gesture_daemon.commands.panic"]

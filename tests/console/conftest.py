@@ -19,6 +19,7 @@ from gesture_daemon.link.h264 import DecodedFrame
 from gesture_daemon.telemetry import Telemetry
 from gesture_daemon.vision.detection import Detection
 from gesture_daemon.vision.pipeline import Classified
+from tests.guard import GUARD_S
 
 BOX = (200, 100, 80, 90)
 
@@ -67,7 +68,7 @@ class Running:
         self.tasks.append(asyncio.create_task(loop()))
 
 
-async def until(pred: Callable[[], bool], timeout_s: float = 20.0) -> None:
+async def until(pred: Callable[[], bool], timeout_s: float = GUARD_S) -> None:
     """Wait for ``pred`` (checked every loop turn); fail after ``timeout_s``."""
     async with asyncio.timeout(timeout_s):
         while not pred():

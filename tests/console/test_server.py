@@ -18,6 +18,7 @@ from gesture_daemon.control import OperatorRequest
 from gesture_daemon.logs import configure_logging
 from gesture_daemon.telemetry import Telemetry
 from tests.console.conftest import BOX, StartConsole, frame, landed_decision, until
+from tests.guard import GUARD_S
 
 
 async def read_parts(resp: aiohttp.ClientResponse, n: int) -> list[bytes]:
@@ -200,7 +201,7 @@ async def test_a_console_that_cannot_bind_logs_and_returns() -> None:
         port = taken.getsockname()[1]
         settings = parse_settings({"console": {"enabled": True, "bind": f"127.0.0.1:{port}"}})
         c = Console(settings, Telemetry(), lambda _: None)
-        await asyncio.wait_for(c.run(), 30)
+        await asyncio.wait_for(c.run(), GUARD_S)
     assert not c.started.is_set()
     events = [json.loads(line)["event"] for line in stream.getvalue().splitlines() if line.startswith("{")]
     assert "console_failed" in events
@@ -222,6 +223,6 @@ async def test_a_bad_frame_is_skipped_and_a_reader_failure_stops_only_the_consol
         tel.publish("frame", 1.1, frame(2))
         assert len(await read_parts(resp, 1)) == 1  # still serving
     tel.publish("frame", 2.0, "garbage")  # a payload the reader cannot take
-    await asyncio.wait_for(task, 30)  # run() returns: the daemon's task group is not disturbed
+    await asyncio.wait_for(task, GUARD_S)  # run() returns: the daemon's task group is not disturbed
     events = [json.loads(line)["event"] for line in stream.getvalue().splitlines() if line.startswith("{")]
     assert "console_crashed" in events and events[-1] == "console_stopped"

@@ -11,6 +11,7 @@ import asyncio
 import io
 import json
 import math
+import sys
 import time
 from collections.abc import Awaitable, Callable
 from dataclasses import dataclass, field
@@ -27,6 +28,27 @@ from gesture_daemon.sim.simulator import SimPorts, Simulator
 from gesture_daemon.sim.tello_server import start_for_daemon
 
 ROOT = Path(__file__).resolve().parents[2]
+
+
+def run_command(scenario: Path, config: Path, *more: str) -> list[str]:
+    """``gesture-daemon run`` on the built-in simulator in lockstep at full speed, as a child
+    process's argument list: the command the README's ``make run`` gives, for a test's own files."""
+    return [
+        sys.executable,
+        "-m",
+        "gesture_daemon.cli",
+        "run",
+        "--simulate",
+        "--lockstep",
+        "--lockstep-speed",
+        "inf",
+        "--scenario",
+        str(scenario),
+        "--config",
+        str(config),
+        "--narrate",
+        *more,
+    ]
 
 
 def settings_for(tmp_path: Path, **sections: dict[str, Any]) -> Settings:

@@ -12,14 +12,13 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 from pathlib import Path
 from typing import Any
 
 import pytest
 import yaml
 
-ROOT = Path(__file__).resolve().parents[2]
+from tests.e2e.harness import ROOT, run_command
 
 
 def _segment(track: list[dict[str, Any]], t0: float, t1: float) -> list[dict[str, Any]]:
@@ -42,25 +41,14 @@ def test_make_run_demo_flight(tmp_path: Path, backend: str) -> None:
     summary_file = tmp_path / "summary.json"
     log_file = tmp_path / "log.jsonl"
     proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "gesture_daemon.cli",
-            "run",
-            "--simulate",
-            "--lockstep",
-            "--lockstep-speed",
-            "inf",
-            "--scenario",
-            str(ROOT / "scenarios" / "demo.yaml"),
-            "--config",
-            str(cfg),
-            "--narrate",
+        run_command(
+            ROOT / "scenarios" / "demo.yaml",
+            cfg,
             "--log-file",
             str(log_file),
             "--summary-json",
             str(summary_file),
-        ],
+        ),
         capture_output=True,
         text=True,
         timeout=1800,  # a failure guard only: in lockstep a busy machine makes the flight slower, not different

@@ -17,6 +17,7 @@ import numpy as np
 
 from gesture_daemon.sim.simulator import Simulator
 from gesture_daemon.vision.cascades.recognizer import Recognizer
+from tests.guard import GUARD_S
 
 from .harness import Flight, fly, settings_for
 
@@ -143,7 +144,7 @@ async def test_pipeline_stall_hovers_and_wedged_daemon_stops_keepalive(tmp_path:
     seen: dict[str, Any] = {}
 
     async def during(sim: Simulator, daemon: Any) -> None:
-        await sim.wait_for(lambda s: s["phase"] in ("hovering", "flying"), 20)
+        await sim.wait_for(lambda s: s["phase"] in ("hovering", "flying"), GUARD_S)
         await asyncio.sleep(1.0)
         PausableRecognizer.gate.clear()  # the classifiers hang
         await asyncio.sleep(7.0)

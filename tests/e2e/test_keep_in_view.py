@@ -23,6 +23,7 @@ from typing import Any
 from gesture_daemon.control.watchdog import FailsafeAction
 from gesture_daemon.daemon import Daemon
 from gesture_daemon.sim.simulator import Simulator
+from tests.guard import GUARD_S
 
 from .harness import Flight, fly, settings_for
 
@@ -38,7 +39,7 @@ def _scenario_t(sample: dict[str, Any]) -> float:
 
 
 async def _at_scenario_time(sim: Simulator, t_s: float) -> None:
-    await sim.wait_for(lambda s: _scenario_t(s) >= t_s, 120.0)
+    await sim.wait_for(lambda s: _scenario_t(s) >= t_s, GUARD_S)
 
 
 async def _walk_aside(sim: Simulator, lateral_m: float, seconds: float = 0.6, steps: int = 18) -> None:
@@ -157,7 +158,7 @@ async def test_sigterm_during_a_search_lands(tmp_path: Path) -> None:
                 await asyncio.sleep(0.05)
         seen["turning"] = sim.state()
         psi0 = seen["turning"]["psi_deg"]
-        await sim.wait_for(lambda st: abs((st["psi_deg"] - psi0 + 180.0) % 360.0 - 180.0) > 5.0, 20.0)
+        await sim.wait_for(lambda st: abs((st["psi_deg"] - psi0 + 180.0) % 360.0 - 180.0) > 5.0, GUARD_S)
         seen["turned"] = sim.state()
         os.kill(os.getpid(), signal.SIGTERM)
 

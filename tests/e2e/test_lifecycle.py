@@ -14,6 +14,7 @@ import yaml
 
 from gesture_daemon.daemon import Daemon
 from gesture_daemon.sim.simulator import Simulator
+from tests.guard import GUARD_S
 
 from .harness import ROOT, fly
 
@@ -32,14 +33,16 @@ async def test_sighup_reloads_a_good_file_and_rejects_a_bad_one(
 
     async def during(sim: Simulator, daemon: Daemon) -> None:
         daemon.config_path = cfg
-        await sim.wait_for(lambda s: s["navdata_sent"] > 5, 20)
-        await asyncio.sleep(0.5)
+        await sim.wait_for(lambda s: s["navdata_sent"] > 5, GUARD_S)
         cfg.write_text(yaml.safe_dump({**base, "control": {"cooldown_s": 4.5}}))
         os.kill(os.getpid(), signal.SIGHUP)
-        await asyncio.sleep(0.5)
+        await sim.wait_for(lambda s: daemon.pilot.settings.control.cooldown_s == 4.5, GUARD_S)
         seen["after_good"] = daemon.pilot.settings.control.cooldown_s
         cfg.write_text("control:\n  cooldown_s: -3\n  bogus: 1\n")
         os.kill(os.getpid(), signal.SIGHUP)
+        # A refused reload changes nothing to wait for: half a second of simulated flight is the
+        # window in which the settings must stay; the log's one config_reload_rejected (asserted
+        # below, after the flight) shows that the reload was tried.
         await asyncio.sleep(0.5)
         seen["after_bad"] = daemon.pilot.settings.control.cooldown_s
         seen["link_up"] = daemon.navdata.link_up

@@ -18,6 +18,8 @@ from pathlib import Path
 
 import yaml
 
+from tests.guard import PROCESS_GUARD_S
+
 from .harness import ROOT
 
 WATCHDOG_PINGS = 6
@@ -70,7 +72,7 @@ def test_run_simulate_without_scenario_runs_until_sigterm(tmp_path: Path) -> Non
             pings += msg.split("\n").count("WATCHDOG=1")
         assert proc.poll() is None, "the daemon exited without being asked"
         proc.send_signal(signal.SIGTERM)
-        out, _ = proc.communicate(timeout=60)
+        out, _ = proc.communicate(timeout=PROCESS_GUARD_S)
         while True:  # what it sent on the way out
             sock.settimeout(0.0)
             try:

@@ -27,6 +27,7 @@ from gesture_daemon.daemon import Daemon
 from gesture_daemon.link.navdata_link import DEMO_NAVDATA_OPTIONS
 from gesture_daemon.sim.scenario import parse_scenario
 from gesture_daemon.sim.simulator import SimPorts, Simulator
+from tests.guard import GUARD_S
 
 from .harness import ROOT, fly, settings_for
 
@@ -95,7 +96,7 @@ async def _flight_with_signal(
     async def during(sim: Simulator, daemon: Daemon) -> None:
         while not daemon.pilot.ready:  # its signal handlers are in place before navdata arrives
             await asyncio.sleep(0.05)
-        await sim.wait_for(lambda s: s["phase"] == phase, 40)
+        await sim.wait_for(lambda s: s["phase"] == phase, GUARD_S)
         seen["phase_at_signal"] = sim.state()["phase"]
         os.kill(os.getpid(), signal.SIGTERM)
 
@@ -136,7 +137,7 @@ async def test_restart_with_drone_in_the_air_hovers_and_waits(tmp_path: Path) ->
         wired = _with_sim_ports(settings, sim.ports)
         first = Daemon(wired, simulator=sim, clock=sim.clock)
         task = asyncio.create_task(first.run())
-        await sim.wait_for(lambda s: s["phase"] in ("hovering", "flying"), 40)
+        await sim.wait_for(lambda s: s["phase"] in ("hovering", "flying"), GUARD_S)
         task.cancel()  # the daemon dies without landing (a crash, SIGKILL, a watchdog kill)
         with pytest.raises(asyncio.CancelledError):
             await task
@@ -158,7 +159,7 @@ async def test_restart_with_drone_in_the_air_hovers_and_waits(tmp_path: Path) ->
             e["event"] == "sim_phase_changed" and e["new"] in ("landing", "landed") for e in new_events
         )
         second.request_stop("test")
-        assert await asyncio.wait_for(task, 40) == 0
+        assert await asyncio.wait_for(task, GUARD_S) == 0
         assert sim.state()["phase"] == "landed"
     finally:
         await sim.stop()

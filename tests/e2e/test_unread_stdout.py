@@ -13,13 +13,13 @@ import fcntl
 import json
 import os
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import yaml
 
-ROOT = Path(__file__).resolve().parents[2]
+from tests.e2e.harness import ROOT, run_command
+
 F_SETPIPE_SZ = 1031  # Linux fcntl: set a pipe's capacity
 GUARD_S = 600.0
 """Failure guard for the flight (it takes well under a minute on an idle machine)."""
@@ -35,23 +35,7 @@ def test_flight_lands_with_stdout_on_a_pipe_nobody_reads(tmp_path: Path) -> None
     summary_file = tmp_path / "summary.json"
     read_end, write_end = os.pipe()
     fcntl.fcntl(write_end, F_SETPIPE_SZ, 4096)
-    cmd = [
-        sys.executable,
-        "-m",
-        "gesture_daemon.cli",
-        "run",
-        "--simulate",
-        "--lockstep",
-        "--lockstep-speed",
-        "inf",
-        "--scenario",
-        str(ROOT / "scenarios" / "takeoff_land.yaml"),
-        "--config",
-        str(cfg),
-        "--narrate",
-        "--summary-json",
-        str(summary_file),
-    ]
+    cmd = run_command(ROOT / "scenarios" / "takeoff_land.yaml", cfg, "--summary-json", str(summary_file))
     proc = subprocess.Popen(cmd, stdout=write_end, stderr=subprocess.DEVNULL, cwd=tmp_path)
     os.close(write_end)
     try:
@@ -66,7 +50,7 @@ def test_flight_lands_with_stdout_on_a_pipe_nobody_reads(tmp_path: Path) -> None
         with os.fdopen(read_end, "rb") as pipe:
             while chunk := pipe.read(65536):
                 chunks.append(chunk)
-        assert proc.wait(timeout=60) == 0
+        assert proc.wait(timeout=GUARD_S) == 0  # a failure guard only
     finally:
         if proc.poll() is None:
             proc.kill()

@@ -13,6 +13,7 @@ import numpy as np
 
 from gesture_daemon.vision.backends import make_recognizer
 from gesture_daemon.vision.detection import Detection
+from tests.guard import GUARD_S
 
 from .harness import fly, settings_for
 
@@ -48,7 +49,7 @@ async def test_720p_at_15_fps_is_requested_streamed_and_flown(tmp_path: Path) ->
     seen: dict[str, Any] = {}
 
     async def during(sim: Any, daemon: Any) -> None:
-        await sim.wait_for(lambda s: float(s.get("scenario_time_s") or 0.0) >= 5.0, 60.0)
+        await sim.wait_for(lambda s: float(s.get("scenario_time_s") or 0.0) >= 5.0, GUARD_S)
         seen["codec"] = sim.drone.config.get("video:video_codec")
         seen["fps"] = sim.drone.config.get("video:codec_fps")
         seen["frames_at_5s"] = daemon.frames_decoded

@@ -10,6 +10,7 @@ import pytest
 from gesture_daemon.ardrone.at import REF_BASE, REF_TAKEOFF_BIT, AtCommand, config, hover, parse_datagram, ref
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.link.command_loop import CommandLoop
+from tests.guard import GUARD_S
 
 from .fakedrone import UdpCollector
 
@@ -20,7 +21,7 @@ async def _run_ticks(loop: CommandLoop, produce_ticks: list[float], n: int) -> N
             await asyncio.sleep(0.005)
         loop.stop()
 
-    await asyncio.wait_for(asyncio.gather(loop.run(), waiter()), 10)
+    await asyncio.wait_for(asyncio.gather(loop.run(), waiter()), GUARD_S)
 
 
 async def test_sends_one_datagram_per_tick_with_continuous_sequence() -> None:
@@ -123,7 +124,7 @@ async def test_schedule_is_deadline_based_without_drift() -> None:
             return [hover()]
 
         loop = CommandLoop("127.0.0.1", server.port, 10.0, produce, clock=clock, sleep=sleep)
-        await asyncio.wait_for(loop.run(), 5)
+        await asyncio.wait_for(loop.run(), GUARD_S)
     # ticks 0..2 on the grid; tick 2 overran to 1000.53, so grid slots 3 and 4 were skipped
     assert seen[:3] == [1000.0, 1000.1, 1000.2]
     assert loop.missed_ticks == 2

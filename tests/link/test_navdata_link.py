@@ -19,6 +19,7 @@ from gesture_daemon.config import DroneConfig
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.link.command_loop import CommandLoop
 from gesture_daemon.link.navdata_link import DEMO_NAVDATA_OPTIONS, TRIGGER, NavdataLink
+from tests.guard import GUARD_S
 
 from .fakedrone import FakeDrone
 
@@ -32,7 +33,7 @@ class Harness:
         self.bootstrap_reasons: list[str] = []
 
     async def until(
-        self, cond: Callable[[], bool], timeout: float = 5.0, what: Callable[[], object] | None = None
+        self, cond: Callable[[], bool], timeout: float = GUARD_S, what: Callable[[], object] | None = None
     ) -> None:
         end = asyncio.get_running_loop().time() + timeout
         while not cond():
@@ -69,7 +70,7 @@ async def harness(drone: FakeDrone, **kw: object) -> AsyncIterator[Harness]:
     finally:
         link.stop()
         loop.stop()
-        await asyncio.wait_for(asyncio.gather(*tasks, return_exceptions=True), 5)
+        await asyncio.wait_for(asyncio.gather(*tasks, return_exceptions=True), GUARD_S)
 
 
 def _at_names(drone: FakeDrone) -> list[tuple[str, tuple[str, ...]]]:

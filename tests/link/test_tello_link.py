@@ -20,6 +20,7 @@ from gesture_daemon.link.tello_status import TelloPhase
 from gesture_daemon.sim.faults import AtLoss
 from gesture_daemon.sim.lockstep import Lockstep
 from gesture_daemon.sim.tello_server import TelloSimulator, start_for_daemon
+from tests.guard import GUARD_S
 
 
 @dataclass
@@ -61,11 +62,11 @@ async def rig() -> AsyncIterator[Rig]:
         yield Rig(sim, link, wants, statuses, health)
     finally:
         link.commands.stop()
-        await asyncio.wait_for(task, 5)
+        await asyncio.wait_for(task, GUARD_S)
         await sim.stop()
 
 
-async def until(pred, timeout_s: float) -> None:  # type: ignore[no-untyped-def]
+async def until(pred, timeout_s: float = GUARD_S) -> None:  # type: ignore[no-untyped-def]
     async with asyncio.timeout(timeout_s):
         while not pred():
             await asyncio.sleep(0.02)
@@ -73,37 +74,37 @@ async def until(pred, timeout_s: float) -> None:  # type: ignore[no-untyped-def]
 
 async def test_sdk_mode_is_retried_until_answered(rig: Rig) -> None:
     rig.sim.inject(AtLoss(percent=100, duration=2.5))
-    await until(lambda: rig.link.sdk_mode, 10)
+    await until(lambda: rig.link.sdk_mode)
     assert rig.link.matcher.counters["timeouts"] >= 1  # the lost ones timed out, then one got through
-    await until(lambda: bool(rig.statuses), 5)
+    await until(lambda: bool(rig.statuses))
     assert rig.statuses[-1].landed and rig.statuses[-1].battery_pct == 100
 
 
 async def test_takeoff_rc_and_land(rig: Rig) -> None:
-    await until(lambda: rig.link.sdk_mode, 10)
+    await until(lambda: rig.link.sdk_mode)
     rig.wants.takeoff_bit = True
-    await until(lambda: rig.link.tracker.phase is TelloPhase.FLYING, 15)
+    await until(lambda: rig.link.tracker.phase is TelloPhase.FLYING)
     assert rig.sim.state()["phase"] == "hovering" and rig.statuses[-1].airborne
     x0 = rig.sim.state()["x_m"]
     rig.wants.motion = (-0.5, 0.0, 0.0, 0.0)  # left
-    await rig.sim.wait_for(lambda s: s["x_m"] < x0 - 0.3, 5)
+    await rig.sim.wait_for(lambda s: s["x_m"] < x0 - 0.3, GUARD_S)
     assert rig.link.counters["rc_sent"] > 10
     rig.wants.motion = None
     rig.wants.takeoff_bit = False
-    await until(lambda: rig.link.tracker.phase is TelloPhase.LANDED, 20)
+    await until(lambda: rig.link.tracker.phase is TelloPhase.LANDED)
     assert rig.sim.state()["phase"] == "landed"
-    await until(lambda: rig.statuses[-1].landed, 2)  # the next state line says so
+    await until(lambda: rig.statuses[-1].landed)  # the next state line says so
 
 
 async def test_withheld_keepalive_zeroes_the_sticks_then_the_drone_lands_itself(rig: Rig) -> None:
-    await until(lambda: rig.link.sdk_mode, 10)
+    await until(lambda: rig.link.sdk_mode)
     rig.wants.takeoff_bit = True
-    await until(lambda: rig.link.tracker.phase is TelloPhase.FLYING, 15)
+    await until(lambda: rig.link.tracker.phase is TelloPhase.FLYING)
     rig.wants.motion = (0.0, -0.4, 0.0, 0.0)  # forward
-    await rig.sim.wait_for(lambda s: s["phase"] == "flying", 5)
+    await rig.sim.wait_for(lambda s: s["phase"] == "flying", GUARD_S)
     rig.health[0] = False  # the daemon wedges
-    snap = await rig.sim.wait_for(lambda s: s["rc"] == (0.0, 0.0, 0.0, 0.0), 2)
+    snap = await rig.sim.wait_for(lambda s: s["rc"] == (0.0, 0.0, 0.0, 0.0), GUARD_S)
     assert snap["phase"] in ("flying", "hovering")
-    snap = await rig.sim.wait_for(lambda s: s["phase"] == "landed", 30)
+    snap = await rig.sim.wait_for(lambda s: s["phase"] == "landed", GUARD_S)
     assert snap["tello"]["auto_lands"] == 1
-    await until(lambda: rig.link.tracker.phase is TelloPhase.LANDED, 5)
+    await until(lambda: rig.link.tracker.phase is TelloPhase.LANDED)

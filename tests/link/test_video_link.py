@@ -15,6 +15,7 @@ from gesture_daemon.ardrone.pave import PaveFrame
 from gesture_daemon.config import DroneConfig
 from gesture_daemon.link.h264 import H264Decoder
 from gesture_daemon.link.video_link import Backoff, VideoLink
+from tests.guard import GUARD_S
 
 from .fakedrone import VideoServer
 from .videogen import EncodedFrame, encode_clip, pave_frames
@@ -25,7 +26,7 @@ def _clip() -> list[EncodedFrame]:
     return encode_clip(30, gop=15)
 
 
-async def _until(cond: Callable[[], bool], timeout: float = 5.0) -> None:
+async def _until(cond: Callable[[], bool], timeout: float = GUARD_S) -> None:
     end = asyncio.get_running_loop().time() + timeout
     while not cond():
         if asyncio.get_running_loop().time() > end:
@@ -69,7 +70,7 @@ async def test_frames_arrive_whole_across_odd_segmentation() -> None:
         task = asyncio.create_task(link.run())
         await _until(lambda: len(sink.frames) == 30)
         link.stop()
-        await asyncio.wait_for(task, 5)
+        await asyncio.wait_for(task, GUARD_S)
     assert [f.header.frame_number for f in sink.frames] == list(range(30))
     assert all(f.header.header_size == 68 for f in sink.frames)
     assert [f.payload for f in sink.frames] == [c.data for c in _clip()]
@@ -99,7 +100,7 @@ async def test_reconnect_after_drop_with_a_fresh_parser() -> None:
             task = asyncio.create_task(link.run())
             await _until(lambda: len(sink.frames) == 35)
             link.stop()
-            await asyncio.wait_for(task, 5)
+            await asyncio.wait_for(task, GUARD_S)
     numbers = [f.header.frame_number for f in sink.frames]
     assert numbers == [0, 1, 2, 3, 4, *range(100, 130)]
     assert [f.payload for f in sink.frames[5:]] == [c.data for c in _clip()]
@@ -117,7 +118,7 @@ async def test_backoff_doubles_and_is_capped_while_the_drone_is_unreachable() ->
     task = asyncio.create_task(link.run())
     await _until(lambda: link.connect_failures >= 6)
     link.stop()
-    await asyncio.wait_for(task, 5)
+    await asyncio.wait_for(task, GUARD_S)
     assert link.delays[:6] == [0.01, 0.02, 0.04, 0.04, 0.04, 0.04]
     assert link.connects == 0
 
@@ -148,7 +149,7 @@ async def test_read_timeout_on_a_stalled_stream_reconnects() -> None:
             task = asyncio.create_task(link.run())
             await _until(lambda: link.connects >= 2 and len(sink.frames) >= 8)
             link.stop()
-            await asyncio.wait_for(task, 5)
+            await asyncio.wait_for(task, GUARD_S)
     reasons = [e["reason"] for e in logs if e["event"] == "video_disconnected"]
     assert reasons[0] == "read_timeout"
     assert [f.header.frame_number for f in sink.frames[:8]] == [0, 1, 2, 3, 0, 1, 2, 3]
@@ -169,7 +170,7 @@ async def test_garbage_in_the_stream_is_a_resync_not_a_crash() -> None:
             task = asyncio.create_task(link.run())
             await _until(lambda: len(sink.frames) == 10)
             link.stop()
-            await asyncio.wait_for(task, 5)
+            await asyncio.wait_for(task, GUARD_S)
     assert [f.header.frame_number for f in sink.frames] == list(range(10))
     assert link.resyncs >= 1
     assert any(e["event"] == "video_resync" for e in logs)

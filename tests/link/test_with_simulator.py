@@ -18,6 +18,7 @@ from gesture_daemon.link.h264 import DecodedFrame, H264Decoder
 from gesture_daemon.link.navdata_link import NavdataLink
 from gesture_daemon.link.video_link import VideoLink
 from gesture_daemon.sim.simulator import SimPorts, Simulator
+from tests.guard import GUARD_S
 
 
 @pytest.fixture
@@ -30,7 +31,7 @@ async def sim() -> AsyncIterator[Simulator]:
         await s.stop()
 
 
-async def _until(cond: object, timeout: float = 10.0) -> None:
+async def _until(cond: object, timeout: float = GUARD_S) -> None:
     assert callable(cond)
     end = asyncio.get_running_loop().time() + timeout
     while not cond():

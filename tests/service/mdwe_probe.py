@@ -161,7 +161,9 @@ def exercise_stack() -> None:
 
         transport, _ = await loop.create_datagram_endpoint(Proto, local_addr=("127.0.0.1", 0))
         transport.sendto(b"AT*REF=1,290717696\r", transport.get_extra_info("sockname"))
-        data = await asyncio.wait_for(got, 10)
+        data = await asyncio.wait_for(
+            got, 120
+        )  # a failure guard only (tests/guard.py: this probe runs alone)
         transport.close()
         return data
 

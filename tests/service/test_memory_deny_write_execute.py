@@ -11,6 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+from tests.guard import PROCESS_GUARD_S
 from tests.system_programs import require
 
 PROBE = Path(__file__).with_name("mdwe_probe.py")
@@ -48,7 +49,7 @@ def test_probe_notices_a_library_that_needs_writable_executable_memory() -> None
         "mmap.mmap(-1, 4096, prot=mmap.PROT_WRITE | mmap.PROT_EXEC)"
     )
     proc = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=False
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=PROCESS_GUARD_S, check=False
     )
     assert proc.returncode != 0
     assert "PermissionError" in proc.stderr

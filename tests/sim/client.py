@@ -18,6 +18,7 @@ import numpy as np
 from gesture_daemon.ardrone import at
 from gesture_daemon.ardrone.navdata import Navdata, StateFlag, decode_navdata
 from gesture_daemon.ardrone.pave import FrameType, PaveFrame, PaveParser
+from tests.guard import GUARD_S
 
 HOST = "127.0.0.1"
 
@@ -34,11 +35,11 @@ class NavdataClient:
     def trigger(self, data: bytes = b"\x01\x00\x00\x00") -> None:
         self.sock.sendto(data, (HOST, self.port))
 
-    async def recv_raw(self, timeout_s: float = 1.0) -> bytes:
+    async def recv_raw(self, timeout_s: float = GUARD_S) -> bytes:
         loop = asyncio.get_running_loop()
         return await asyncio.wait_for(loop.sock_recv(self.sock, 65535), timeout_s)
 
-    async def recv(self, timeout_s: float = 1.0) -> Navdata:
+    async def recv(self, timeout_s: float = GUARD_S) -> Navdata:
         return decode_navdata(await self.recv_raw(timeout_s))
 
     def drain(self) -> int:
@@ -50,12 +51,12 @@ class NavdataClient:
                 return n
             n += 1
 
-    async def latest(self, timeout_s: float = 1.0) -> Navdata:
+    async def latest(self, timeout_s: float = GUARD_S) -> Navdata:
         """The newest packet: drop what is queued, then wait for a fresh one."""
         self.drain()
         return await self.recv(timeout_s)
 
-    async def until(self, pred: Callable[[Navdata], bool], timeout_s: float) -> Navdata:
+    async def until(self, pred: Callable[[Navdata], bool], timeout_s: float = GUARD_S) -> Navdata:
         loop = asyncio.get_running_loop()
         deadline = loop.time() + timeout_s
         while True:
@@ -134,12 +135,12 @@ class AtClient:
 async def bootstrap(nav: NavdataClient, atc: AtClient, demo: bool = True) -> Navdata:
     """The SDK handshake: trigger, bootstrap packet, navdata_demo CONFIG, ACK, CTRL 5, ACK cleared."""
     nav.trigger()
-    first = await nav.recv(1.0)
+    first = await nav.recv(GUARD_S)
     assert first.flag(StateFlag.NAVDATA_BOOTSTRAP)
     atc.send([at.config("general:navdata_demo", "TRUE" if demo else "FALSE")])
-    await nav.until(lambda n: n.flag(StateFlag.COMMAND_ACK), 1.0)
+    await nav.until(lambda n: n.flag(StateFlag.COMMAND_ACK), GUARD_S)
     atc.send([at.ctrl(at.CTRL_ACK)])
-    return await nav.until(lambda n: not n.flag(StateFlag.COMMAND_ACK) and n.demo is not None, 1.0)
+    return await nav.until(lambda n: not n.flag(StateFlag.COMMAND_ACK) and n.demo is not None, GUARD_S)
 
 
 class VideoClient:
@@ -158,7 +159,7 @@ class VideoClient:
     async def connect(self, port: int) -> None:
         self.reader, self.writer = await asyncio.open_connection(HOST, port)
 
-    async def read_frames(self, n: int, timeout_s: float = 30.0) -> list[PaveFrame]:
+    async def read_frames(self, n: int, timeout_s: float = GUARD_S) -> list[PaveFrame]:
         assert self.reader is not None
         loop = asyncio.get_running_loop()
         deadline = loop.time() + timeout_s

@@ -18,6 +18,7 @@ import numpy.typing as npt
 from gesture_daemon.tello.replies import Reply, classify_reply
 from gesture_daemon.tello.state import TelloState, parse_state
 from gesture_daemon.tello.video import AccessUnit, VideoReassembler
+from tests.guard import GUARD_S
 
 HOST = "127.0.0.1"
 
@@ -53,19 +54,19 @@ class TelloClient:
     def send(self, text: str) -> None:
         self.cmd.sendto(text.encode("ascii"), (HOST, self.command_port))
 
-    async def reply(self, timeout_s: float = 3.0) -> Reply:
+    async def reply(self, timeout_s: float = GUARD_S) -> Reply:
         data = await asyncio.wait_for(asyncio.get_running_loop().sock_recv(self.cmd, 4096), timeout_s)
         return classify_reply(data)
 
-    async def ask(self, text: str, timeout_s: float = 3.0) -> Reply:
+    async def ask(self, text: str, timeout_s: float = GUARD_S) -> Reply:
         self.send(text)
         return await self.reply(timeout_s)
 
-    async def state(self, timeout_s: float = 2.0) -> TelloState:
+    async def state(self, timeout_s: float = GUARD_S) -> TelloState:
         data = await asyncio.wait_for(asyncio.get_running_loop().sock_recv(self.state_sock, 4096), timeout_s)
         return parse_state(data)
 
-    async def state_until(self, pred: Callable[[TelloState], bool], timeout_s: float) -> TelloState:
+    async def state_until(self, pred: Callable[[TelloState], bool], timeout_s: float = GUARD_S) -> TelloState:
         async def wait() -> TelloState:
             while True:
                 s = await self.state(timeout_s)
@@ -74,7 +75,7 @@ class TelloClient:
 
         return await asyncio.wait_for(wait(), timeout_s)
 
-    async def access_units(self, n: int, timeout_s: float = 20.0) -> list[AccessUnit]:
+    async def access_units(self, n: int, timeout_s: float = GUARD_S) -> list[AccessUnit]:
         loop = asyncio.get_running_loop()
         out: list[AccessUnit] = []
 

@@ -26,6 +26,7 @@ from gesture_daemon.sim.camera_source import (
     fit_frame,
     open_camera_source,
 )
+from tests.guard import GUARD_S
 
 
 def _level(image: np.ndarray) -> int:
@@ -177,7 +178,7 @@ async def test_the_simulator_streams_the_camera_source_over_h264_pave(tmp_path: 
     video = VideoClient()
     try:
         await video.connect(sim.ports.video)
-        frames = await video.read_frames(20, timeout_s=60.0)
+        frames = await video.read_frames(20, timeout_s=GUARD_S)
         assert all(f.header.display_width == 640 and f.header.display_height == 360 for f in frames)
         pictures = video.decode(frames)
         assert pictures, "no decodable picture"

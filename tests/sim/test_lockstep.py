@@ -14,6 +14,7 @@ import time
 import pytest
 
 from gesture_daemon.sim.lockstep import Lockstep
+from tests.guard import GUARD_S
 
 STEP = 0.005
 
@@ -105,7 +106,7 @@ def test_a_lost_frame_times_out_then_no_pausing_until_results_return() -> None:
 
 async def _until(cond: object) -> None:
     assert callable(cond)
-    deadline = time.monotonic() + 30.0  # a failure guard only
+    deadline = time.monotonic() + GUARD_S  # a failure guard only
     while not cond():
         assert time.monotonic() < deadline, "the metronome never beat"
         await asyncio.sleep(0)
@@ -136,7 +137,7 @@ async def test_installed_on_the_loop_timers_stand_while_io_goes_on() -> None:
         assert loop.time() == stood  # but the clock stood
         assert not fired.is_set()  # and so did the timer due 1 ms later
         ls.frame_dropped()
-        await asyncio.wait_for(fired.wait(), 30)
+        await asyncio.wait_for(fired.wait(), GUARD_S)
         assert loop.time() >= stood + 0.001
         assert ls.paused_s >= 0.05
     finally:

@@ -12,6 +12,7 @@ from gesture_daemon.config import Settings
 from gesture_daemon.sim.scenario import parse_scenario
 from gesture_daemon.sim.simulator import SimPorts, Simulator
 from gesture_daemon.synth.live import OperatorCamera
+from tests.guard import GUARD_S
 from tests.sim.client import AtClient, NavdataClient, VideoClient
 
 
@@ -34,11 +35,11 @@ async def test_connect_start_timeline_faults_and_end() -> None:
         await asyncio.sleep(0.3)
         assert sim.scenario_time_s() is None and sim.state()["gesture"] == "none"  # waits for a client
         nav.trigger()
-        await sim.wait_for(lambda s: s["gesture"] == "palm", 1.0)
+        await sim.wait_for(lambda s: s["gesture"] == "palm", GUARD_S)
         assert sim.state()["lighting"] == "dim"
-        await nav.until(lambda n: n.flag(StateFlag.VBAT_LOW), 1.0)
-        await sim.wait_for(lambda s: s["gesture"] == "none", 1.0)  # hold over
-        await asyncio.wait_for(sim.run_scenario(), 2.0)
+        await nav.until(lambda n: n.flag(StateFlag.VBAT_LOW), GUARD_S)
+        await sim.wait_for(lambda s: s["gesture"] == "none", GUARD_S)  # hold over
+        await asyncio.wait_for(sim.run_scenario(), GUARD_S)
         assert sim.state()["gesture"] == "fist" and sim.state()["scenario_done"]
         names = [e["event"] for e in sim.events]
         assert (
@@ -63,7 +64,7 @@ async def test_takeoff_start_and_the_gesture_on_the_video() -> None:
         before = pictures[-1]
         assert sim.scenario_time_s() is None
         atc.send([at.ref(True)])
-        await sim.wait_for(lambda s: s["gesture"] == "palm", 1.0)
+        await sim.wait_for(lambda s: s["gesture"] == "palm", GUARD_S)
         assert sim.scenario_time_s() is not None
         await asyncio.sleep(0.2)
         after = video.decode(await video.read_frames(10))[-1]

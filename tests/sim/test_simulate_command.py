@@ -17,6 +17,7 @@ from gesture_daemon.errors import UserInputError
 from gesture_daemon.sim.simulator import SimPorts
 from gesture_daemon.sim.tello_server import TelloPorts
 from gesture_daemon.tello.state import parse_state
+from tests.guard import PROCESS_GUARD_S
 
 
 def _free(kind: int) -> int:
@@ -44,52 +45,63 @@ def test_bad_arguments_exit_2_with_one_line(tmp_path: Path, capsys: pytest.Captu
     assert len(err) == 1 and "steps.0.gesture" in err[0]
 
 
+def _simulate(*args: str) -> subprocess.Popen[str]:
+    """``gesture-daemon simulate ... --exit-at-end`` as a child process."""
+    return subprocess.Popen(
+        [sys.executable, "-m", "gesture_daemon.cli", "simulate", *args, "--exit-at-end"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+
+
+def _first_answer(proc: subprocess.Popen[str], sock: socket.socket, ask: bytes, port: int) -> bytes:
+    """Send ``ask`` to ``port`` until an answer comes (the child may still be importing); fail if
+    the child exits first, or after the process guard."""
+    sock.settimeout(0.3)  # how often to ask again, not a limit
+    deadline = time.monotonic() + PROCESS_GUARD_S  # a failure guard only
+    while proc.poll() is None:
+        assert time.monotonic() < deadline, "the simulator never answered"
+        sock.sendto(ask, ("127.0.0.1", port))
+        try:
+            return sock.recv(65535)
+        except (TimeoutError, ConnectionRefusedError):
+            continue
+    raise AssertionError(
+        f"the simulator exited {proc.returncode} before answering: {proc.stderr and proc.stderr.read()}"
+    )
+
+
+def _events_at_exit(proc: subprocess.Popen[str]) -> list[str]:
+    """Wait for the child's own exit at the scenario's end; its event names, in order."""
+    out, err = proc.communicate(timeout=PROCESS_GUARD_S)  # a failure guard only
+    assert proc.returncode == 0, err
+    events = [json.loads(line)["event"] for line in out.splitlines() if line.startswith("{")]
+    assert events[0] == "sim_started" and "sim_scenario_ended" in events
+    assert events[-1] == "simulate_exited"
+    return events
+
+
+def _stop(proc: subprocess.Popen[str]) -> None:
+    if proc.poll() is None:
+        proc.kill()
+        proc.wait()
+
+
 def test_simulate_serves_navdata_and_exits_at_the_scenario_end(tmp_path: Path) -> None:
     sc = tmp_path / "short.yaml"
     sc.write_text("start_on: start\nend: 2.5\nsteps:\n  - {at: 0.5, gesture: palm, hold: 1}\n")
     nav_port = _free(socket.SOCK_DGRAM)
     ports = f"{_free(socket.SOCK_DGRAM)},{nav_port},{_free(socket.SOCK_STREAM)},{_free(socket.SOCK_STREAM)}"
-    proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "gesture_daemon.cli",
-            "simulate",
-            "--scenario",
-            str(sc),
-            "--ports",
-            ports,
-            "--exit-at-end",
-        ],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
+    proc = _simulate("--scenario", str(sc), "--ports", ports)
     try:
-        sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        sock.bind(("127.0.0.1", 0))
-        sock.settimeout(0.3)
-        packet = None
-        deadline = time.monotonic() + 10
-        while packet is None and time.monotonic() < deadline:
-            sock.sendto(b"\x01", ("127.0.0.1", nav_port))
-            try:
-                packet = sock.recv(65535)
-            except TimeoutError:
-                continue
-        sock.close()
-        assert packet is not None
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:
+            sock.bind(("127.0.0.1", 0))
+            packet = _first_answer(proc, sock, b"\x01", nav_port)
         assert decode_navdata(packet).flag(StateFlag.NAVDATA_BOOTSTRAP)
-        out, err = proc.communicate(timeout=15)
+        assert "sim_navdata_client" in _events_at_exit(proc)
     finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait()
-    assert proc.returncode == 0, err
-    events = [json.loads(line)["event"] for line in out.splitlines() if line.startswith("{")]
-    assert events[0] == "sim_started"
-    assert "sim_navdata_client" in events and "sim_scenario_ended" in events
-    assert events[-1] == "simulate_exited"
+        _stop(proc)
 
 
 def test_tello_ports_parse() -> None:
@@ -102,51 +114,19 @@ def test_tello_ports_parse() -> None:
 def test_simulate_model_tello_answers_command_and_sends_state(tmp_path: Path) -> None:
     sc = tmp_path / "short.yaml"
     sc.write_text("start_on: connect\nend: 3.0\nsteps:\n  - {at: 0.2, gesture: palm, hold: 0.5}\n")
-    cmd = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    state = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    cmd.bind(("127.0.0.1", 0))
-    state.bind(("127.0.0.1", 0))
-    cmd.settimeout(0.3)
-    state.settimeout(5.0)
     command_port = _free(socket.SOCK_DGRAM)
-    ports = f"{command_port},{state.getsockname()[1]},{_free(socket.SOCK_DGRAM)}"
-    proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "gesture_daemon.cli",
-            "simulate",
-            "--model",
-            "tello",
-            "--scenario",
-            str(sc),
-            "--ports",
-            ports,
-            "--exit-at-end",
-        ],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    try:
-        reply = None
-        deadline = time.monotonic() + 60  # a loaded machine imports slowly
-        while reply is None and time.monotonic() < deadline:
-            cmd.sendto(b"command", ("127.0.0.1", command_port))
-            try:
-                reply = cmd.recv(64)
-            except (TimeoutError, ConnectionRefusedError):
-                continue
-        assert reply == b"ok"
-        assert parse_state(state.recv(4096)).bat == 100
-        out, err = proc.communicate(timeout=15)
-    finally:
-        cmd.close()
-        state.close()
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait()
-    assert proc.returncode == 0, err
-    events = [json.loads(line)["event"] for line in out.splitlines() if line.startswith("{")]
-    assert events[0] == "sim_started" and "sim_scenario_ended" in events
-    assert events[-1] == "simulate_exited"
+    with (
+        socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as cmd,
+        socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as state,
+    ):
+        cmd.bind(("127.0.0.1", 0))
+        state.bind(("127.0.0.1", 0))
+        state.settimeout(PROCESS_GUARD_S)  # a failure guard only
+        ports = f"{command_port},{state.getsockname()[1]},{_free(socket.SOCK_DGRAM)}"
+        proc = _simulate("--model", "tello", "--scenario", str(sc), "--ports", ports)
+        try:
+            assert _first_answer(proc, cmd, b"command", command_port) == b"ok"
+            assert parse_state(state.recv(4096)).bat == 100
+            _events_at_exit(proc)
+        finally:
+            _stop(proc)

@@ -18,6 +18,7 @@ from gesture_daemon.config import Settings
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.sim.simulator import SimPorts, Simulator
 from gesture_daemon.synth.live import OperatorCamera
+from tests.guard import GUARD_S
 from tests.sim.client import AtClient, NavdataClient, VideoClient, bootstrap
 
 
@@ -51,9 +52,11 @@ async def test_take_off_move_watch_and_land(sim: Simulator, nav: NavdataClient, 
     await video.connect(sim.ports.video)
     atc.start_loop()
     atc.takeoff = True
-    n = await nav.until(lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.TRANS_TAKEOFF, 1.0)
+    n = await nav.until(
+        lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.TRANS_TAKEOFF, GUARD_S
+    )
     assert n.flag(StateFlag.FLYING) and n.flag(StateFlag.USER_FEEDBACK_START)
-    n = await nav.until(lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.HOVERING, 6.0)
+    n = await nav.until(lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.HOVERING, GUARD_S)
     assert 900 <= n.demo.altitude_mm <= 1200  # type: ignore[union-attr]
 
     frames = await video.read_frames(20)
@@ -69,17 +72,16 @@ async def test_take_off_move_watch_and_land(sim: Simulator, nav: NavdataClient, 
 
     d0 = sim.state()["operator_distance_m"]
     atc.move = (0.0, -0.5, 0.0, 0.0)  # forward: toward the operator
-    n = await nav.until(lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.FLYING, 1.0)
-    await asyncio.sleep(1.0)
+    n = await nav.until(lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.FLYING, GUARD_S)
+    await sim.wait_for(lambda s: s["operator_distance_m"] < d0 - 0.3, GUARD_S)
     n = await nav.latest()
     assert n.demo is not None and n.demo.theta_mdeg < -3000 and n.demo.vx_mm_s > 300
-    assert sim.state()["operator_distance_m"] < d0 - 0.3
     atc.move = None
-    await nav.until(lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.HOVERING, 1.0)
+    await nav.until(lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.HOVERING, GUARD_S)
 
     atc.takeoff = False
-    await nav.until(lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.TRANS_LANDING, 1.0)
-    n = await nav.until(lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.LANDED, 5.0)
+    await nav.until(lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.TRANS_LANDING, GUARD_S)
+    n = await nav.until(lambda n: n.demo is not None and n.demo.ctrl_state == ControlState.LANDED, GUARD_S)
     assert not n.flag(StateFlag.FLYING) and n.demo.altitude_mm == 0  # type: ignore[union-attr]
     phases = [e["new"] for e in sim.events if e["event"] == "sim_phase_changed"]
     assert phases == ["takeoff", "hovering", "flying", "hovering", "landing", "landed"]
@@ -108,7 +110,7 @@ async def test_navdata_rates_demo_and_full(sim: Simulator, nav: NavdataClient, a
     demo = await nav.count_for(1.0)
     assert 10 <= demo <= 20
     atc.extra = [at.config("general:navdata_demo", "FALSE")]
-    await nav.until(lambda n: not n.flag(StateFlag.NAVDATA_DEMO), 1.0)
+    await nav.until(lambda n: not n.flag(StateFlag.NAVDATA_DEMO), GUARD_S)
     full = await nav.count_for(1.0)
     assert full > 3 * demo
     n = await nav.latest()
@@ -121,7 +123,7 @@ async def test_second_video_client_is_refused(sim: Simulator) -> None:
     await a.read_frames(1)
     await b.connect(sim.ports.video)
     assert b.reader is not None
-    assert await asyncio.wait_for(b.reader.read(100), 2.0) == b""
+    assert await asyncio.wait_for(b.reader.read(100), GUARD_S) == b""
     await a.read_frames(3)  # the first client keeps streaming
     assert [e["event"] for e in sim.events if e["event"].startswith("sim_video_client")][:2] == [
         "sim_video_client_connected",
@@ -133,9 +135,9 @@ async def test_second_video_client_is_refused(sim: Simulator) -> None:
 
 async def test_ctrl_4_dumps_the_config_on_the_control_port(sim: Simulator, atc: AtClient) -> None:
     reader, writer = await asyncio.open_connection("127.0.0.1", sim.ports.control)
-    await sim.wait_for(lambda s: s["control_clients"] == 1, 2.0)
+    await sim.wait_for(lambda s: s["control_clients"] == 1, GUARD_S)
     atc.send([at.config("control:altitude_max", 2500), at.ctrl(at.CTRL_CFG_GET)])
-    blob = await asyncio.wait_for(reader.readuntil(b"\x00"), 2.0)
+    blob = await asyncio.wait_for(reader.readuntil(b"\x00"), GUARD_S)
     table = dict(line.split(" = ", 1) for line in blob[:-1].decode().splitlines())
     assert table["control:altitude_max"] == "2500"
     assert table["general:num_version_soft"] == "2.4.8"
@@ -146,9 +148,9 @@ async def test_720p_with_config_ids(sim: Simulator, nav: NavdataClient, atc: AtC
     await bootstrap(nav, atc)
     ids = ("4a1d0c3e", "6a7e5f21", "9c0b1d7a")
     atc.send([at.config("video:video_codec", 131)])  # without CONFIG_IDS: ignored
-    await nav.until(lambda n: n.flag(StateFlag.COMMAND_ACK), 1.0)
+    await nav.until(lambda n: n.flag(StateFlag.COMMAND_ACK), GUARD_S)
     atc.send([at.ctrl(at.CTRL_ACK)])
-    await nav.until(lambda n: not n.flag(StateFlag.COMMAND_ACK), 1.0)
+    await nav.until(lambda n: not n.flag(StateFlag.COMMAND_ACK), GUARD_S)
     video = VideoClient()
     await video.connect(sim.ports.video)
     first = await video.read_frames(1)
@@ -178,7 +180,7 @@ async def test_codec_fps_in_the_session_slows_the_stream() -> None:
         async def frames(n: int) -> list[Any]:
             got = []
             for _ in range(n):
-                (f,) = await video.read_frames(1, timeout_s=60.0)
+                (f,) = await video.read_frames(1, timeout_s=GUARD_S)
                 sim.frame_classified(f.header.frame_number)
                 got.append(f)
             return got
@@ -189,7 +191,7 @@ async def test_codec_fps_in_the_session_slows_the_stream() -> None:
         before = await frames(8)
         assert gaps(before) <= set(range(29, 37)), gaps(before)  # 30 frames/s
         atc.send([at.config_ids("4a1d0c3e", "6a7e5f21", "9c0b1d7a"), at.config("video:codec_fps", 15)])
-        await nav.until(lambda n: n.flag(StateFlag.COMMAND_ACK), 5.0)
+        await nav.until(lambda n: n.flag(StateFlag.COMMAND_ACK), GUARD_S)
         after = (await frames(30))[-16:]
         assert gaps(after) <= set(range(64, 72)), gaps(after)  # 15 frames/s
         assert video.decode(after)

@@ -13,6 +13,7 @@ from gesture_daemon.sim.lockstep import Lockstep
 from gesture_daemon.sim.tello_server import TelloPorts, TelloSimulator
 from gesture_daemon.tello.replies import ReplyType
 from gesture_daemon.tello.video import DATAGRAM_SIZE
+from tests.guard import GUARD_S
 from tests.sim.tello_client import TelloClient, decode_units
 
 
@@ -82,15 +83,15 @@ async def test_take_off_fly_land(sim: TelloSimulator, client: TelloClient) -> No
     assert (await client.ask("command")).ok
     reply = await client.ask("takeoff", timeout_s=20.0)
     assert reply.ok
-    s = await client.state_until(lambda s: s.h >= 80, 5.0)
+    s = await client.state_until(lambda s: s.h >= 80, GUARD_S)
     assert s.tof == s.h + 10 and sim.state()["phase"] == "hovering"
     d0 = sim.state()["operator_distance_m"]
     client.send("rc 0 60 0 0")  # forward: toward the operator
-    await sim.wait_for(lambda snap: snap["operator_distance_m"] < d0 - 0.3, 5.0)
+    await sim.wait_for(lambda snap: snap["operator_distance_m"] < d0 - 0.3, GUARD_S)
     client.send("rc 0 0 0 0")
     reply = await client.ask("land", timeout_s=20.0)
     assert reply.ok and sim.state()["phase"] == "landed"
-    s = await client.state_until(lambda s: s.h == 0, 2.0)
+    s = await client.state_until(lambda s: s.h == 0, GUARD_S)
     assert s.time is not None and s.time >= 2
 
 
@@ -105,7 +106,7 @@ async def test_reply_loss_still_flies(sim: TelloSimulator, client: TelloClient) 
     assert (await client.ask("command")).ok
     sim.inject(ReplyLoss(percent=100))
     client.send("takeoff")
-    await sim.wait_for(lambda snap: snap["phase"] == "hovering", 10.0)
+    await sim.wait_for(lambda snap: snap["phase"] == "hovering", GUARD_S)
     assert sim.state()["replies_dropped"] >= 1
 
 
@@ -114,7 +115,7 @@ async def test_wifi_loss_silences_everything(sim: TelloSimulator, client: TelloC
     await client.state()
     sim.inject(WifiLoss(duration=60))
     client.send("battery?")
-    await sim.wait_for(lambda snap: snap["state_dropped"] >= 3, 5.0)
+    await sim.wait_for(lambda snap: snap["state_dropped"] >= 3, GUARD_S)
     assert sim.state()["replies_sent"] == 1
 
 
@@ -137,7 +138,7 @@ async def test_auto_land_after_fifteen_silent_seconds(client: TelloClient) -> No
         assert (await client.ask("command")).ok
         assert (await client.ask("takeoff", timeout_s=20.0)).ok
         t0 = sim.state()["last_command_s"]
-        snap = await sim.wait_for(lambda snap: snap["phase"] == "landed", 40.0)
+        snap = await sim.wait_for(lambda snap: snap["phase"] == "landed", GUARD_S)
         assert snap["tello"]["auto_lands"] == 1
         (event,) = [e for e in sim.events if e["event"] == "sim_tello_auto_land"]
         assert 14.999 <= event["t_s"] - t0 <= 15.1  # event times are rounded to 0.1 ms

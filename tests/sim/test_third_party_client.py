@@ -15,6 +15,7 @@ import pytest
 from gesture_daemon.ardrone.navdata import ControlState, Navdata, StateFlag
 from gesture_daemon.config import Settings
 from gesture_daemon.sim.simulator import SimPorts, Simulator
+from tests.guard import GUARD_S
 from tests.sim.client import NavdataClient
 
 
@@ -75,23 +76,23 @@ async def test_node_like_client_bootstraps_takes_off_and_flies(sim: Simulator) -
 
     async def read() -> None:
         while True:
-            client.on_navdata(await nav.recv(2.0))
+            client.on_navdata(await nav.recv(GUARD_S))
 
     tasks = [asyncio.create_task(loop()), asyncio.create_task(read())]
     try:
-        await sim.wait_for(lambda s: not s["bootstrap"] and not s["command_ack"], 2.0)
+        await sim.wait_for(lambda s: not s["bootstrap"] and not s["command_ack"], GUARD_S)
         assert client.last is not None and client.last.demo is not None
         client.fly = True
-        await sim.wait_for(lambda s: s["phase"] == "hovering", 6.0)
+        await sim.wait_for(lambda s: s["phase"] == "hovering", GUARD_S)
         client.pcmd = "1,0,-1090519040,0,0"  # front(0.5)
-        snap = await sim.wait_for(lambda s: s["phase"] == "flying", 1.0)
+        snap = await sim.wait_for(lambda s: s["phase"] == "flying", GUARD_S)
         assert snap["at_ignored_old_sequence"] == 0
         await asyncio.sleep(0.5)
         assert client.last.demo is not None and client.last.demo.ctrl_state == ControlState.FLYING
         assert not client.last.flag(StateFlag.COM_LOST)
         client.fly = False
         client.pcmd = "0,0,0,0,0"
-        await sim.wait_for(lambda s: s["phase"] == "landing", 1.0)  # REF 0 without base bits: land
+        await sim.wait_for(lambda s: s["phase"] == "landing", GUARD_S)  # REF 0 without base bits: land
         assert sim.state()["at_malformed"] == 0
     finally:
         for t in tasks:

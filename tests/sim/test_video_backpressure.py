@@ -12,6 +12,7 @@ from gesture_daemon.sim.faults import ActiveFaults
 from gesture_daemon.sim.video_encoder import H264_360P
 from gesture_daemon.sim.video_server import CameraView, VideoServer
 from gesture_daemon.synth.live import OperatorCamera
+from tests.guard import GUARD_S
 
 
 async def test_slow_reader_gets_drops_then_an_idr() -> None:
@@ -34,7 +35,7 @@ async def test_slow_reader_gets_drops_then_an_idr() -> None:
     sock.setblocking(False)
     try:
         await loop.sock_connect(sock, ("127.0.0.1", port))
-        deadline = loop.time() + 8.0
+        deadline = loop.time() + GUARD_S
         while server.frames_dropped < 3 and loop.time() < deadline:
             await asyncio.sleep(0.1)  # not reading
         assert server.frames_dropped >= 3
@@ -44,7 +45,9 @@ async def test_slow_reader_gets_drops_then_an_idr() -> None:
         read_until = loop.time() + 2.0
         while loop.time() < read_until:
             with contextlib.suppress(TimeoutError):
-                frames += parser.feed(await asyncio.wait_for(loop.sock_recv(sock, 65536), 0.2))
+                frames += parser.feed(
+                    await asyncio.wait_for(loop.sock_recv(sock, 65536), 0.2)
+                )  # a poll within the window
         numbers = [f.header.frame_number for f in frames]
         assert numbers == sorted(numbers)
         # Dropped frames leave a gap in the stream byte position; the first frame after one is an IDR.

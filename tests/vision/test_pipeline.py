@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from gesture_daemon.vision.pipeline import Classified, ClassifierPool, FrameQueue, ReorderBuffer
+from tests.guard import GUARD_S
 
 
 @dataclass
@@ -43,7 +44,7 @@ async def test_get_waits_for_a_frame() -> None:
     await asyncio.sleep(0)
     assert not task.done()
     q.put(_frame(7))
-    assert (await asyncio.wait_for(task, 1)).frame_number == 7
+    assert (await asyncio.wait_for(task, GUARD_S)).frame_number == 7
 
 
 def _c(n: int) -> Classified:
@@ -182,11 +183,11 @@ def _valued(n: int, value: int) -> Frame:
 
 
 async def _until(pred: Callable[[], bool], what: str) -> None:
-    for _ in range(2000):
-        if pred():
-            return
+    deadline = time.monotonic() + GUARD_S  # a failure guard only
+    while not pred():
+        if time.monotonic() > deadline:
+            raise AssertionError(f"timed out waiting for {what}")
         await asyncio.sleep(0.005)
-    raise AssertionError(f"timed out waiting for {what}")
 
 
 async def test_pool_sends_the_tracked_hands_frames_to_one_worker_in_order() -> None:
