@@ -279,6 +279,8 @@ class Daemon:
         self._decision_error: BaseException | None = None
         self._sim_last_event_t = -math.inf
         self.sim_track: deque[dict[str, Any]] = deque(maxlen=4000)
+        if simulator is not None:  # the injected faults join the recording and the console
+            simulator.relay_faults(self.telemetry.publish)
         self._sim_last_told: tuple[float, float, float] | None = None
         self._exit_code = 0
         self.console: Any = None
@@ -771,7 +773,15 @@ class Daemon:
         self.summary.exit_code = self._exit_code
         self.summary.reason = self._stop_reason
         if self.recorder is not None:
-            await self.recorder.close({"exit_code": self._exit_code, "reason": self._stop_reason})
+            sim = self.simulator
+            await self.recorder.close(
+                {
+                    "exit_code": self._exit_code,
+                    "reason": self._stop_reason,
+                    "simulator": sim is not None,
+                    "lockstep": sim is not None and sim.lockstep is not None,
+                }
+            )
         self.log.info("daemon_stopped", exit_code=self._exit_code, reason=self._stop_reason)
         return self._exit_code
 

@@ -33,7 +33,8 @@ class NotAFlightError(UserInputError):
 @dataclass(frozen=True)
 class Mark:
     """One thing on the timeline: at ``t_s``, of a ``lane`` (phase, command, refused, failsafe,
-    fault, picture), with a short label; ``end_s`` for what lasts (a phase, a failsafe)."""
+    fault, picture), with a short label; ``end_s`` for what lasts (a phase, a failsafe, a
+    simulated fault with a duration)."""
 
     lane: str
     t_s: float
@@ -165,12 +166,23 @@ def _num(value: Any) -> float:
     return float(value) if isinstance(value, int | float) else math.nan
 
 
+FAULT_DETAIL_KEYS = ("percent", "channel", "latency_ms", "level_pct", "speed_m_s", "mode")
+"""The fields of a simulator fault worth a word on the timeline (``sim.faults``)."""
+
+
+def _fault_detail(e: dict[str, Any]) -> str:
+    """``simulated`` and the fault's own figures, e.g. ``simulated, percent 30``."""
+    extra = [f"{k} {e[k]}" for k in FAULT_DETAIL_KEYS if e.get(k) is not None]
+    return ", ".join(["simulated", *extra])
+
+
 def _marks(events: list[dict[str, Any]], t0: float, end: float) -> tuple[list[Mark], list[Mark]]:
     """The timeline's marks and the accepted commands (for the thumbnails), from ``events.jsonl``."""
     marks: list[Mark] = []
     commands: list[Mark] = []
     phase: tuple[str, float] | None = None
     open_failsafes: dict[str, tuple[float, str]] = {}
+    open_faults: dict[str, tuple[float, str]] = {}
     for e in events:
         if e.get("kind") != "event" or not isinstance(e.get("t_s"), int | float):
             continue
@@ -194,6 +206,17 @@ def _marks(events: list[dict[str, Any]], t0: float, end: float) -> tuple[list[Ma
             if rule in open_failsafes:
                 start, action = open_failsafes.pop(rule)
                 marks.append(Mark("failsafe", start, rule, end_s=t, detail=action))
+        elif name == "sim_fault_started":
+            fault = str(e.get("fault"))
+            if isinstance(e.get("duration"), int | float):
+                open_faults.setdefault(fault, (t, _fault_detail(e)))
+            else:  # a fault with no duration (a TCP drop, a battery set to a level) is a moment
+                marks.append(Mark("fault", t, fault, detail=_fault_detail(e)))
+        elif name == "sim_fault_ended":
+            fault = str(e.get("fault"))
+            if fault in open_faults:
+                start, detail = open_faults.pop(fault)
+                marks.append(Mark("fault", start, fault, end_s=t, detail=detail))
         elif name in ("takeoff_failed", "decision_error") or (
             name == "drone_state_changed" and e.get("drone_state") == "emergency"
         ):
@@ -202,6 +225,8 @@ def _marks(events: list[dict[str, Any]], t0: float, end: float) -> tuple[list[Ma
             marks.append(Mark("picture", t, name.removeprefix("picture_")))
     if phase is not None:
         marks.append(Mark("phase", phase[1], phase[0], end_s=max(end, phase[1])))
+    for fault, (start, detail) in open_faults.items():
+        marks.append(Mark("fault", start, fault, end_s=max(end, start), detail=detail))
     for rule, (start, action) in open_failsafes.items():
         marks.append(Mark("failsafe", start, rule, end_s=max(end, start), detail=f"{action} (never cleared)"))
     marks.sort(key=lambda m: m.t_s)

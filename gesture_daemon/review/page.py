@@ -48,6 +48,19 @@ def _duration(seconds: float) -> str:
     return f"{m} min {s:02d} s" if m else f"{seconds:.1f} s"
 
 
+MODEL_NAMES = {"ardrone2": "Parrot AR.Drone 2.0", "tello": "DJI Tello"}
+
+
+def _drone(drone: dict[str, Any], summary: dict[str, Any]) -> str:
+    """The drone by its model, then where it was: ``DJI Tello, simulated (127.0.0.1)``."""
+    model = drone.get("model")
+    name = MODEL_NAMES.get(str(model), str(model) if model else "unknown model")
+    where = str(drone.get("host", "unknown address"))
+    if summary.get("simulator") is True:
+        return f"{name}, simulated ({where})"
+    return f"{name} at {where}"
+
+
 def _header(data: ReviewData) -> str:
     s = data.summary
     settings = s.get("settings") if isinstance(s.get("settings"), dict) else {}
@@ -57,7 +70,7 @@ def _header(data: ReviewData) -> str:
     failsafes = [m for m in data.marks if m.lane == "failsafe"]
     rows = [
         ("flight", data.folder.name),
-        ("drone", drone.get("host", "unknown") if isinstance(drone, dict) else "unknown"),
+        ("drone", _drone(drone if isinstance(drone, dict) else {}, s)),
         ("started", s.get("started_utc", "unknown")),
         ("duration", _duration(data.duration_s)),
         ("commands", ", ".join(f"{k} ×{v}" for k, v in commands.items()) or "none"),

@@ -27,6 +27,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
+from matplotlib.text import Text
+from matplotlib.transforms import Affine2D
 
 from gesture_daemon.review.flight_data import ReviewData
 
@@ -118,11 +120,44 @@ def _nothing(ax: Axes, why: str) -> None:
     ax.text(0.5, 0.5, why, transform=ax.transAxes, ha="center", va="center", color="#57606a")
 
 
-def timeline(data: ReviewData) -> Plot:
+LABEL_NUDGES_PX = (0, 11, -11, 22)
+"""Vertical nudges (pixels) a timeline label may take to clear the labels already placed; a label
+that clears none of them is left out of the plot (the table under it names every mark)."""
+
+
+def _ink(lane: str) -> tuple[float, float, float]:
+    """A label's colour: its lane's, darkened to read as text, so a nudged label still says its lane."""
+    r, g, b = matplotlib.colors.to_rgb(LANE_COLOURS[lane])
+    return (r * 0.7, g * 0.7, b * 0.7)
+
+
+def _place_labels(fig: Figure, ax: Axes, fixed: list[Text], labels: list[Text]) -> None:
+    """Keep ``labels`` from overlapping each other, ``fixed`` text (the phase names) and the plot's
+    right edge: each in time order takes the first nudge that clears what is placed, else hides."""
+    renderer = fig.canvas.get_renderer()  # type: ignore[attr-defined]
+    right = ax.get_window_extent(renderer).x1
+    placed = [t.get_window_extent(renderer) for t in fixed if t.get_visible()]
+    for text in sorted(labels, key=lambda t: float(t.get_position()[0])):
+        base = text.get_transform()
+        for dy in LABEL_NUDGES_PX:
+            text.set_transform(base + Affine2D().translate(0, dy))
+            box = text.get_window_extent(renderer).padded(1.5)
+            if box.x1 <= right and not any(box.overlaps(other) for other in placed):
+                placed.append(box)
+                break
+        else:
+            text.set_transform(base)
+            text.set_visible(False)
+
+
+def timeline_figure(data: ReviewData) -> tuple[Figure, list[Text]]:
+    """The timeline drawn, with its mark labels (the hidden ones too: ``get_visible`` says)."""
     fig, ax = _figure(2.8)
     rows = {lane: len(LANES) - 1 - i for i, lane in enumerate(LANES)}
     counts: dict[str, int] = {}
     labelled = sum(1 for m in data.marks if m.lane != "phase") <= MAX_LABELS
+    names: list[Text] = []
+    labels: list[Text] = []
     for m in data.marks:
         y = rows[m.lane]
         n = counts.get(m.lane, 0)
@@ -135,26 +170,53 @@ def timeline(data: ReviewData) -> Plot:
             )
             bar.set_gid(gid)
             if width > data.duration_s / 25:
-                ax.text(m.t_s + width / 2, y, m.label, ha="center", va="center", fontsize=7)
+                names.append(ax.text(m.t_s + width / 2, y, m.label, ha="center", va="center", fontsize=7))
         elif m.end_s is not None:
+            # see-through with an edge, so that two spans of one lane that overlap both show
             bar = ax.broken_barh(
-                [(m.t_s, max(0.2, m.end_s - m.t_s))], (y - 0.35, 0.7), color=LANE_COLOURS[m.lane]
+                [(m.t_s, max(0.2, m.end_s - m.t_s))],
+                (y - 0.35, 0.7),
+                facecolor=LANE_COLOURS[m.lane],
+                edgecolor=LANE_COLOURS[m.lane],
+                alpha=0.6,
             )
             bar.set_gid(gid)
             if labelled:
-                ax.text(m.t_s, y + 0.45, f"{m.label}: {m.detail}", fontsize=7, va="bottom")
+                text = f"{m.label}: {m.detail}" if m.detail else m.label
+                labels.append(
+                    ax.text(
+                        m.t_s, y + 0.38, text, fontsize=7, va="bottom", color=_ink(m.lane), gid=f"label-{gid}"
+                    )
+                )
         else:
             marker = "x" if m.lane in ("refused", "fault") else "v"
             (line,) = ax.plot([m.t_s], [y], marker, color=LANE_COLOURS[m.lane], markersize=8)
             line.set_gid(gid)
             if labelled:
-                ax.text(m.t_s, y + 0.3, m.label, fontsize=7, rotation=30, va="bottom")
+                labels.append(
+                    ax.text(
+                        m.t_s,
+                        y + 0.3,
+                        m.label,
+                        fontsize=7,
+                        va="bottom",
+                        color=_ink(m.lane),
+                        gid=f"label-{gid}",
+                    )
+                )
     ax.set_yticks(list(rows.values()), list(rows.keys()))
     ax.set_ylim(-0.7, len(LANES) - 0.1)
     ax.patch.set_gid("timeline-axes")  # its rectangle is the time axis, from 0 to x_end_s
     _finish(fig, ax, data, "")
+    _place_labels(fig, ax, names, labels)
+    return fig, labels
+
+
+def timeline(data: ReviewData) -> Plot:
+    fig, _labels = timeline_figure(data)
     caption = (
         "flight phases, accepted and refused commands, failsafes (from trigger to clear), faults, pictures"
+        "; a label that would cover another is left out (the table below names every mark)"
     )
     return Plot("timeline", "Timeline", to_svg(fig, "timeline"), caption, _x_end(data))
 
@@ -288,7 +350,13 @@ def latency(data: ReviewData) -> Plot:
     c, f = data.classified, data.frames
     fig, ax = _figure(2.2)
     latency_ms = c.columns["latency_s"] * 1000.0 if len(c) else c.t
-    if _line(ax, c.t, latency_ms, "frame to result, ms", "no recognizer results"):
+    if data.summary.get("lockstep") is True:
+        # The simulator's clock stood still while each frame was recognized: no real latency.
+        _nothing(
+            ax,
+            "a lockstep flight: the clock stood while each frame was recognized, so there is no real latency to show",
+        )
+    elif _line(ax, c.t, latency_ms, "frame to result, ms", "no recognizer results"):
         ax.set_ylim(bottom=0)
     if len(f) > 1:
         lost = np.maximum(0.0, np.diff(f.columns["frame_number"]) - 1)

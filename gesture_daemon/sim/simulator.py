@@ -210,6 +210,18 @@ class Simulator:
 
     # ---- public API -------------------------------------------------------------------------------
 
+    def relay_faults(self, publish: Callable[[str, float, Any], None]) -> None:
+        """Hand each fault's start and end (``sim_fault_started`` / ``sim_fault_ended`` with the
+        fault's fields) to ``publish(kind, t_s, (event, fields))`` as it happens, on the loop: a
+        daemon flying this simulator in process records and shows which faults were injected."""
+
+        def relay(record: dict[str, Any]) -> None:
+            if record.get("event") in ("sim_fault_started", "sim_fault_ended"):
+                fields = {k: v for k, v in record.items() if k not in ("event", "t_s")}
+                publish("event", float(record["t_s"]), (str(record["event"]), fields))
+
+        self._events.listeners.append(relay)
+
     @property
     def ports(self) -> SimPorts:
         """The bound ports (after ``start``)."""

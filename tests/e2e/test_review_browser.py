@@ -1,7 +1,7 @@
 """A recorded simulator flight with a failsafe, its review built by the CLI and read in a real browser.
 
-The daemon flies the simulator (take-off on a palm, a navdata blackout that makes it hover, a land
-on a fist) with the recorder on; ``gesture-daemon review`` writes the page; headless chromium loads
+The daemon flies the simulator (take-off on a palm, a navdata blackout that makes it hover with a
+gust beside it, a land on a fist) with the recorder on; ``gesture-daemon review`` writes the page; headless chromium loads
 it from the disk and the test finds every plot drawn, the failsafe on the timeline where it
 happened, a picture per command, and no network request in DevTools' log.
 
@@ -10,6 +10,7 @@ Set ``REVIEW_SCREENSHOT=PATH`` to keep a screenshot of the whole page.
 
 from __future__ import annotations
 
+import itertools
 import json
 import os
 import re
@@ -37,7 +38,10 @@ SCENARIO = {
         {"at": 4, "gesture": "palm", "hold": 2.5},  # take off
         {"at": 16, "gesture": "fist", "hold": 2.0},  # land
     ],
-    "faults": [{"at": 10, "fault": "navdata_blackout", "duration": 1.5}],  # hover, then clear
+    "faults": [
+        {"at": 10, "fault": "navdata_blackout", "duration": 1.5},  # hover, then clear
+        {"at": 10.4, "fault": "wind", "duration": 1.0, "speed_m_s": 0.5},  # close by, in the next lane
+    ],
 }
 
 
@@ -105,6 +109,22 @@ async def test_review_of_a_recorded_flight_in_a_browser(tmp_path: Path) -> None:
         summary = json.loads((folder / "flight.json").read_text())
         t_trigger = float(triggered_at(folder)) - float(summary["clock_t0_s"])
         assert abs(started - t_trigger) < 0.02 * x_end, (started, t_trigger, x_end)
+        # the injected faults on the fault lane, and no two labels on the timeline over each other
+        assert timeline.find_elements(By.CSS_SELECTOR, "[id='fault-0'] use")
+        assert "navdata_blackout: simulated" in timeline.text and "wind: simulated" in timeline.text
+        labels = [
+            (e.text, e.rect) for e in timeline.find_elements(By.CSS_SELECTOR, "[id^='label-'] text") if e.text
+        ]
+        assert len(labels) >= 4, labels
+        for (a, ra), (b, rb) in itertools.combinations(labels, 2):
+            apart = (
+                ra["x"] + ra["width"] <= rb["x"]
+                or rb["x"] + rb["width"] <= ra["x"]
+                or ra["y"] + ra["height"] <= rb["y"]
+                or rb["y"] + rb["height"] <= ra["y"]
+            )
+            assert apart, (a, ra, b, rb)
+        assert "Parrot AR.Drone 2.0, simulated" in driver.find_element(By.ID, "header").text
         # the table of marks and the header name it too
         row = driver.find_element(By.CSS_SELECTOR, "#marks tr.failsafe")
         assert "navdata_silent" in row.get_attribute("textContent")
