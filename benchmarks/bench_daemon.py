@@ -29,6 +29,7 @@ from gesture_daemon.daemon import Daemon
 from gesture_daemon.logs import configure_logging
 from gesture_daemon.sim.scenario import parse_scenario
 from gesture_daemon.sim.simulator import SimPorts, Simulator
+from gesture_daemon.stats import percentile
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -77,7 +78,8 @@ async def _run(kind: str, workers: int, vision: dict[str, Any]) -> dict[str, Any
             onset_ms.append(1000 * (later[0] - s["t_s"]))
 
     def pct(q: float) -> float:
-        return round(1000 * lat[min(len(lat) - 1, int(q * len(lat)))], 1) if lat else float("nan")
+        value = percentile(lat, 100.0 * q)
+        return float("nan") if value is None else round(1000 * value, 1)
 
     return {
         "kind": kind,

@@ -20,13 +20,14 @@ from gesture_daemon.link.h264 import H264Decoder
 from gesture_daemon.link.tello_link import as_pave_frame
 from gesture_daemon.sim.tello_server import GOP, TELLO_VIDEO
 from gesture_daemon.sim.video_encoder import H264Encoder
+from gesture_daemon.stats import percentile
 from gesture_daemon.synth.live import OperatorCamera
 from gesture_daemon.tello.video import VideoReassembler, packetize
 
 
 def pct(values: list[float], q: float) -> float:
-    s = sorted(values)
-    return s[min(len(s) - 1, int(q * len(s)))]
+    value = percentile(values, 100.0 * q)
+    return float("nan") if value is None else value
 
 
 def main() -> None:

@@ -69,6 +69,7 @@ from gesture_daemon.logs import get_logger
 from gesture_daemon.recorder.recorder import Recorder, record_root
 from gesture_daemon.runmarker import own_marker_path, run_marker
 from gesture_daemon.sdnotify import Notifier, WatchdogPinger
+from gesture_daemon.stats import percentile
 from gesture_daemon.telemetry import Telemetry
 from gesture_daemon.vision.backends import make_recognizer
 from gesture_daemon.vision.pipeline import Classified, ClassifierPool, FrameQueue
@@ -115,9 +116,8 @@ class RunSummary:
         simulated = daemon.simulator is not None and daemon.simulator.lockstep is not None
 
         def pct(q: float, values: list[float] = lat) -> float | None:
-            if not values:
-                return None
-            return round(1000 * values[min(len(values) - 1, int(q * len(values)))], 1)
+            value = percentile(values, 100.0 * q)
+            return None if value is None else round(1000 * value, 1)
 
         def ms(value: float, count: int) -> float | None:
             return round(1000 * value, 2) if count else None

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 from gesture_daemon.ardrone.at import AtCommand, AtEncoder
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.logs import get_logger
+from gesture_daemon.stats import percentile
 
 Produce = Callable[[float], list[AtCommand]]
 
@@ -58,11 +59,10 @@ class _AtProtocol(asyncio.DatagramProtocol):
         self._owner.send_errors += 1
 
 
-def _percentile(sorted_values: list[float], q: float) -> float:
-    if not sorted_values:
-        return math.nan
-    idx = min(len(sorted_values) - 1, max(0, math.ceil(q * len(sorted_values)) - 1))
-    return sorted_values[idx]
+def _percentile(values: list[float], q: float) -> float:
+    """``stats.percentile`` with NaN for no values (a ``PeriodStats`` holds floats)."""
+    value = percentile(values, 100.0 * q)
+    return math.nan if value is None else value
 
 
 async def resolve_ipv4(host: str, port: int) -> str:

@@ -40,6 +40,7 @@ import numpy as np
 
 from gesture_daemon.config import GESTURES
 from gesture_daemon.errors import UserInputError
+from gesture_daemon.stats import percentile
 
 Box = tuple[int, int, int, int]
 
@@ -401,12 +402,6 @@ def judge(sample: Sample, detection: Any, seconds: float) -> FrameResult:
     )
 
 
-def _pct(values: Sequence[float], q: float) -> float | None:
-    if not values:
-        return None
-    return float(np.percentile(np.asarray(values, dtype=np.float64), q))
-
-
 @dataclass
 class Evaluation:
     """Every figure of one evaluation run; ``to_json`` gives the documented keys."""
@@ -523,9 +518,9 @@ class Evaluation:
                 signed.append((r.distance_m - d) / d)
         return {
             "n": len(errs),
-            "median_rel": _pct(errs, 50),
-            "p90_rel": _pct(errs, 90),
-            "median_signed_rel": _pct(signed, 50),
+            "median_rel": percentile(errs, 50),
+            "p90_rel": percentile(errs, 90),
+            "median_signed_rel": percentile(signed, 50),
         }
 
     def fps(self) -> dict[str, Any]:
@@ -534,8 +529,8 @@ class Evaluation:
         return {
             "frames": len(secs),
             "fps": len(secs) / total if total > 0 else None,
-            "p50_ms": None if not secs else 1000 * (_pct(secs, 50) or 0.0),
-            "p95_ms": None if not secs else 1000 * (_pct(secs, 95) or 0.0),
+            "p50_ms": None if not secs else 1000 * (percentile(secs, 50) or 0.0),
+            "p95_ms": None if not secs else 1000 * (percentile(secs, 95) or 0.0),
         }
 
     def per_session(self) -> dict[str, dict[str, Any]]:
