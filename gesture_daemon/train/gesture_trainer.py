@@ -24,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from gesture_daemon.train.adam import Adam
 from gesture_daemon.train.gesture_data import HandRecord
 from gesture_daemon.vision.landmarks.classifier import (
     CHAINS,
@@ -195,10 +196,8 @@ def fit(x: np.ndarray, y: np.ndarray, params: TrainParams) -> dict[str, Any]:
         rng.normal(0.0, 1.0 / np.sqrt(params.hidden), (params.hidden, k)),
         np.zeros(k),
     ]
-    m = [np.zeros_like(p) for p in params_list]
-    v = [np.zeros_like(p) for p in params_list]
-    b1, b2, eps = 0.9, 0.999, 1e-8
-    for step in range(1, params.steps + 1):
+    adam = Adam(params_list, params.learning_rate)
+    for _ in range(params.steps):
         w1, c1, w2, c2 = params_list
         h = np.tanh(xs @ w1 + c1)
         z = h @ w2 + c2
@@ -212,12 +211,7 @@ def fit(x: np.ndarray, y: np.ndarray, params: TrainParams) -> dict[str, Any]:
             h.T @ dz + params.l2 * w2,
             dz.sum(axis=0),
         ]
-        for i, g in enumerate(grads):
-            m[i] = b1 * m[i] + (1 - b1) * g
-            v[i] = b2 * v[i] + (1 - b2) * g * g
-            mh = m[i] / (1 - b1**step)
-            vh = v[i] / (1 - b2**step)
-            params_list[i] = params_list[i] - params.learning_rate * mh / (np.sqrt(vh) + eps)
+        adam.step(grads)
     w1, c1, w2, c2 = params_list
     info = {
         "samples": int(n),

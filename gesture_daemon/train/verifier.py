@@ -36,6 +36,7 @@ import cv2
 import numpy as np
 
 from gesture_daemon.config import GESTURES, VisionConfig
+from gesture_daemon.train.adam import Adam
 from gesture_daemon.vision.cascades.verifier import (
     CLASSES,
     FEATURES,
@@ -338,10 +339,7 @@ def train_network(
     b1 = np.zeros(hidden, np.float32)
     w2 = rng.normal(0.0, np.sqrt(2.0 / hidden), (hidden, len(CLASSES))).astype(np.float32)
     b2 = np.zeros(len(CLASSES), np.float32)
-    params = [w1, b1, w2, b2]
-    m1 = [np.zeros_like(q) for q in params]
-    m2 = [np.zeros_like(q) for q in params]
-    step = 0
+    adam = Adam([w1, b1, w2, b2], LEARNING_RATE)
     for _ in range(epochs):
         order = rng.permutation(len(y))
         for i in range(0, len(order), BATCH):
@@ -363,11 +361,7 @@ def train_network(
                 h.T @ g + WEIGHT_DECAY * w2,
                 g.sum(axis=0),
             ]
-            step += 1
-            for k, (q, dq) in enumerate(zip(params, grads, strict=True)):
-                m1[k] = 0.9 * m1[k] + 0.1 * dq
-                m2[k] = 0.999 * m2[k] + 0.001 * dq * dq
-                q -= LEARNING_RATE * (m1[k] / (1 - 0.9**step)) / (np.sqrt(m2[k] / (1 - 0.999**step)) + 1e-8)
+            adam.step(grads)
     return Network(mean, scale, w1, b1, w2, b2)
 
 
