@@ -28,7 +28,7 @@ def test_it_matches_numpy_on_random_values(n: int) -> None:
 
 def test_no_values_and_a_bad_q() -> None:
     assert percentile([], 50) is None
-    with pytest.raises(ValueError, match="0..100"):
+    with pytest.raises(ValueError, match=r"0\.\.100"):
         percentile([1.0], 101)
 
 

@@ -30,6 +30,7 @@ import av
 import numpy as np
 import numpy.typing as npt
 
+from gesture_daemon.annexb import nal_types
 from gesture_daemon.ardrone.pave import FrameType, PaveFrame
 from gesture_daemon.logs import get_logger
 
@@ -56,18 +57,6 @@ class DecodedFrame:
     keyframe: bool
 
 
-def _nal_types(payload: bytes, limit: int = 8) -> list[int]:
-    """NAL unit types of the first ``limit`` Annex-B units in ``payload``."""
-    out: list[int] = []
-    i = payload.find(b"\x00\x00\x01")
-    while i >= 0 and len(out) < limit:
-        j = i + 3
-        if j < len(payload):
-            out.append(payload[j] & 0x1F)
-        i = payload.find(b"\x00\x00\x01", j)
-    return out
-
-
 def is_sync_point(frame: PaveFrame) -> bool:
     """True when decoding may start at ``frame``.
 
@@ -79,7 +68,7 @@ def is_sync_point(frame: PaveFrame) -> bool:
     if h.frame_type == FrameType.IDR or (h.frame_type == FrameType.I and h.slice_index == 0):
         if h.header1_size > 0:
             return True
-        types = _nal_types(frame.payload)
+        types = nal_types(frame.payload, 8)
         return _SPS_NAL_TYPE in types and _IDR_NAL_TYPE in types
     return False
 
@@ -154,7 +143,7 @@ class H264Decoder:
         if h.frame_type == FrameType.HEADERS:
             # SPS/PPS sent on their own (libavcodec rejects such a packet): keep them for the next
             # IDR / I slice 0, which then becomes a sync point and is fed with them in front
-            if _SPS_NAL_TYPE in _nal_types(frame.payload):
+            if _SPS_NAL_TYPE in nal_types(frame.payload, 8):
                 self._headers = bytes(frame.payload[:_MAX_HEADERS_SIZE])
             return []
         sync = is_sync_point(frame) or (self._headers is not None and h.keyframe)

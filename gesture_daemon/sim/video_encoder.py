@@ -20,9 +20,9 @@ import av
 import numpy as np
 import numpy.typing as npt
 
+from gesture_daemon.annexb import split_nals
 from gesture_daemon.errors import InternalError
 
-START_CODE = b"\x00\x00\x00\x01"
 NAL_SLICE = 1
 NAL_IDR = 5
 NAL_SEI = 6
@@ -63,24 +63,6 @@ class EncodedFrame:
     keyframe: bool
     sps_size: int  # bytes of the SPS NAL (with its start code) at the front, 0 on P-frames
     pps_size: int
-
-
-def split_nals(data: bytes) -> list[bytes]:
-    """Split an Annex-B stream into NAL units, each returned with a 4-byte start code."""
-    out: list[bytes] = []
-    starts: list[tuple[int, int]] = []  # (start code position, NAL position)
-    i = 0
-    n = len(data)
-    while True:
-        j = data.find(b"\x00\x00\x01", i)
-        if j < 0:
-            break
-        starts.append((j - 1 if j > 0 and data[j - 1] == 0 else j, j + 3))
-        i = j + 3
-    for k, (_, nal_at) in enumerate(starts):
-        end = starts[k + 1][0] if k + 1 < len(starts) else n
-        out.append(START_CODE + data[nal_at:end])
-    return out
 
 
 class H264Encoder:

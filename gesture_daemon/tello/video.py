@@ -26,6 +26,8 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass
 
+from gesture_daemon.annexb import nal_spans, nal_types, start_code_at
+
 __all__ = [
     "DATAGRAM_SIZE",
     "DEFAULT_MAX_FRAME",
@@ -40,27 +42,6 @@ DATAGRAM_SIZE = 1460
 DEFAULT_MAX_FRAME = 512 * 1024
 _MAX_PARAMS = 1024
 _SPS, _PPS, _IDR = 7, 8, 5
-
-
-def _start_code_at(data: bytes | bytearray, i: int) -> int:
-    """Length of the Annex-B start code at ``i`` (3 or 4), or 0."""
-    if data[i : i + 3] == b"\x00\x00\x01":
-        return 3
-    if data[i : i + 4] == b"\x00\x00\x00\x01":
-        return 4
-    return 0
-
-
-def nal_types(payload: bytes, limit: int = 32) -> tuple[int, ...]:
-    """NAL unit types of the first ``limit`` Annex-B units in ``payload``."""
-    out: list[int] = []
-    i = payload.find(b"\x00\x00\x01")
-    while i >= 0 and len(out) < limit:
-        j = i + 3
-        if j < len(payload):
-            out.append(payload[j] & 0x1F)
-        i = payload.find(b"\x00\x00\x01", j)
-    return tuple(out)
 
 
 @dataclass(frozen=True)
@@ -152,7 +133,7 @@ class VideoReassembler:
         self._count = 0
         if not frame:
             return []
-        if not _start_code_at(frame, 0):
+        if not start_code_at(frame, 0):
             self.counters["dropped_bytes"] += len(frame)
             self.counters["resyncs"] += 1
             return []
@@ -178,14 +159,12 @@ def _split_parameter_sets(unit: bytes) -> Iterator[bytes]:
     """``unit`` as the drone sends it: each leading SPS/PPS NAL on its own, then the rest."""
     rest = unit
     while True:
-        sc = _start_code_at(rest, 0)
+        sc = start_code_at(rest, 0)
         if not sc or len(rest) <= sc or (rest[sc] & 0x1F) not in (_SPS, _PPS):
             break
-        nxt = rest.find(b"\x00\x00\x01", sc)
-        if nxt < 0:
+        nxt = next(nal_spans(rest, 1)).end
+        if nxt >= len(rest):
             break
-        if nxt > 0 and rest[nxt - 1] == 0:
-            nxt -= 1
         yield rest[:nxt]
         rest = rest[nxt:]
     if rest:
