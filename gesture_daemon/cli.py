@@ -54,7 +54,9 @@ def _module_for(argv: Sequence[str]) -> str | None:
 
 def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     """The parser: with ``argv`` naming a subcommand, only that one is registered; else all of them."""
-    parser = _Parser(prog="gesture-daemon", description="Fly an AR.Drone 2.0 by hand gestures.")
+    parser = _Parser(
+        prog="gesture-daemon", description="Fly a Parrot AR.Drone 2.0 or a DJI Tello by hand gestures."
+    )
     parser.add_argument("--version", action="version", version=f"gesture-daemon {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True

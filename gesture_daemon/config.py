@@ -4,7 +4,7 @@ Owns: the pydantic models behind ``config.yaml``, loading and validating a YAML 
 validation failures into one readable line per problem (dotted key path, bad value, what was
 expected). Must not: open sockets, start tasks, or know how a setting is used.
 
-Every field's ``description`` is user documentation: the README's config table is generated from it.
+Every field's ``description`` is user documentation: the config table in docs/configuration.md is generated from it.
 """
 
 from __future__ import annotations
@@ -860,7 +860,7 @@ def settings_to_yaml(settings: Settings) -> str:
 
 
 def iter_fields(model: type[BaseModel] = Settings, prefix: str = "") -> Iterator[tuple[str, str, str, str]]:
-    """Yield (dotted key, type, default, description) for every leaf setting, for the README table."""
+    """Yield (dotted key, type, default, description) for every leaf setting, for the docs' table."""
     for name, field in model.model_fields.items():
         key = f"{prefix}{name}"
         ann = field.annotation

@@ -1,10 +1,11 @@
 """Documentation generated from the config models, so it cannot drift from the code.
 
-Owns: rendering the commented default ``config.yaml`` and the README's table of every key.
+Owns: rendering the commented default ``config.yaml`` and the table of every key in
+``docs/configuration.md``.
 Must not: define settings (that is ``config.py``).
 
 ``python -m gesture_daemon.configdoc yaml`` prints the commented default file;
-``python -m gesture_daemon.configdoc markdown`` prints the README table.
+``python -m gesture_daemon.configdoc markdown`` prints the table.
 """
 
 from __future__ import annotations
@@ -70,7 +71,9 @@ def render_markdown() -> str:
     return "\n".join(rows) + "\n"
 
 
-README_START = "<!-- config-table:start (generated: python -m gesture_daemon.configdoc readme README.md) -->"
+README_START = (
+    "<!-- config-table:start (generated: python -m gesture_daemon.configdoc readme docs/configuration.md) -->"
+)
 README_END = "<!-- config-table:end -->"
 
 
@@ -86,7 +89,7 @@ def refresh_readme(text: str) -> str:
 
 
 def main(argv: list[str]) -> int:
-    """CLI for the generators (used to refresh config.yaml and the README)."""
+    """CLI for the generators (used to refresh config.yaml and docs/configuration.md)."""
     what = argv[0] if argv else "yaml"
     if what == "yaml":
         sys.stdout.write(render_yaml())

@@ -125,12 +125,13 @@ def test_cli_user_error_has_no_traceback(tmp_path: Path) -> None:
     assert proc.stderr.count("\n") == 1
 
 
-def test_readme_config_table_is_current() -> None:
+def test_the_config_table_in_the_docs_is_current() -> None:
     from gesture_daemon.configdoc import refresh_readme
 
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / "docs" / "configuration.md").read_text()
     assert text == refresh_readme(text), (
-        "README config table is stale: python -m gesture_daemon.configdoc readme README.md"
+        "docs/configuration.md's config table is stale: "
+        "python -m gesture_daemon.configdoc readme docs/configuration.md"
     )
     for key, *_ in iter_fields():
         assert f"`{key}`" in text

@@ -616,7 +616,12 @@ def register(sub: Any) -> None:
     common.add_argument("--host", help="drone address (default from the config: 192.168.1.1)")
     common.add_argument("--at-port", type=int, metavar="P", help="AT command UDP port (5556)")
     common.add_argument("--navdata-port", type=int, metavar="P", help="navdata UDP port (5554)")
-    common.add_argument("--timeout", type=float, metavar="S", help="seconds to wait for confirmation")
+    common.add_argument(
+        "--timeout",
+        type=float,
+        metavar="S",
+        help="seconds to wait for confirmation (default: land 15, takeoff 10, the others 5)",
+    )
     common.add_argument(
         "--force", action="store_true", help="command the drone even while a gesture-daemon flies it"
     )

@@ -28,7 +28,12 @@ def _speed(text: str) -> float:
 
 def register(sub: Any) -> None:
     p = sub.add_parser("run", help="fly the drone by gestures (the daemon)")
-    p.add_argument("--config", type=Path, default=None, help="config file (default: built-in defaults)")
+    p.add_argument(
+        "--config",
+        type=Path,
+        default=None,
+        help="config file (default: the built-in defaults, which config.yaml writes out)",
+    )
     p.add_argument(
         "--simulate", action="store_true", help="start the built-in simulator on loopback and fly it"
     )

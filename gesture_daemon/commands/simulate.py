@@ -33,7 +33,10 @@ from gesture_daemon.sim.tello_server import TelloPorts, TelloSimulator
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("simulate", help="run a simulated AR.Drone 2.0 (AT, navdata, video, control ports)")
+    p = sub.add_parser(
+        "simulate",
+        help="run a simulated AR.Drone 2.0 (AT, navdata, video, control ports) or, with --model tello, a Tello",
+    )
     p.add_argument("--config", metavar="FILE", help="config file (its drone.*_port and simulator sections)")
     p.add_argument("--scenario", metavar="FILE", help="scenario YAML: gestures, lighting, faults over time")
     p.add_argument("--bind", metavar="ADDR", help="address to bind (default: simulator.bind, 127.0.0.1)")
