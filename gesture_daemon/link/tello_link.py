@@ -11,17 +11,29 @@ The daemon sees three parts with the AR.Drone links' shape: ``state`` (``start``
 ``link_up``), ``commands`` (a ``CommandLoop`` whose tick runs ``TelloLink.tick``) and ``video``
 (``run``/``stop``/``frames``/``connected``).
 
-Decision → wire, every tick::
+The pilot's ``Decision`` is read in one place, ``TelloLink._intent_from``, into an ``Intent``
+(ready, keep-alive, fly, emergency, motion). Intent → wire, every tick::
 
-    not in SDK mode yet          "command" every SDK_RETRY_S (nothing else is taken before it)
-    emergency bit (rising)       "emergency" (urgent: goes out at once)
-    take-off bit low, airborne   "land" (urgent), again every LAND_RETRY_S until the drone is down
-    take-off bit high, landed    "takeoff" (its reply, up to 20 s, says it hovers)
+    not in SDK mode              "command" every SDK_RETRY_S (nothing else is taken before it)
+    in SDK mode, no stream       "streamon"; a failure is retried after 1, 2, 4, 8, 8 ... s
+    emergency (rising)           the queue dropped, "emergency" (urgent: goes out at once)
+    fly low, airborne            "rc 0 0 0 0" if the sticks are set, the queue dropped, "land"
+                                 (urgent), again every LAND_RETRY_S until the drone shows it is down;
+                                 healthy or not
+    fly high, landed             "takeoff" once per gesture (the intent released, then held again),
+                                 only when no command waits or is queued; a refusal needs a new one
     flying, keep-alive earned    "rc a b c d" from the motion (hover: rc 0 0 0 0)
 
-Keep-alive is earned as on the AR.Drone: while the daemon is not healthy (and not landing) nothing
-is sent, so a wedged daemon lets the Tello's own rule land it after 15 s without a command. A Tello
-keeps flying its last ``rc`` until then, so the first withheld tick sends ``rc 0 0 0 0`` once.
+Keep-alive is earned as on the AR.Drone: while the daemon is not healthy (and not shutting down),
+neither ``rc`` nor ``takeoff`` is sent, so a wedged daemon lets the Tello's own rule land it after
+15 s without a command; ``land`` still goes. A Tello keeps flying its last ``rc``, so the sticks are
+zeroed on every way out of flying (withheld keep-alive, land, state silence, a landing the state
+lines show). State lines silent for ``state_silence_s`` (Wi-Fi lost, a reboot): SDK mode and the
+stream are entered again, with a fresh video reassembler. The phase is ``TelloStatusTracker``'s:
+the state lines win over replies (``link/tello_status.py``).
+
+Sans-IO use (tests, a driver of one's own): pass ``sink`` (each datagram to send) and feed what the
+drone sends through ``feed_reply`` / ``feed_state`` / ``feed_video``; no socket is needed.
 """
 
 from __future__ import annotations
@@ -32,6 +44,7 @@ import math
 import socket
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 from gesture_daemon.ardrone.at import AtCommand
@@ -40,7 +53,7 @@ from gesture_daemon.config import DroneConfig
 from gesture_daemon.control.events import DroneStatus
 from gesture_daemon.errors import UserInputError
 from gesture_daemon.link.command_loop import CommandLoop, resolve_ipv4
-from gesture_daemon.link.tello_status import TelloPhase, TelloStatusTracker
+from gesture_daemon.link.tello_status import Change, TelloPhase, TelloStatusTracker
 from gesture_daemon.logs import get_logger
 from gesture_daemon.tello import commands as tc
 from gesture_daemon.tello.errors import StateError
@@ -60,6 +73,12 @@ from gesture_daemon.tello.video import AccessUnit, VideoReassembler
 SDK_RETRY_S = 1.0
 LAND_RETRY_S = 3.0
 STATE_LINK_TIMEOUT_S = 1.0
+#: State lines silent this long (ten 10 Hz lines): SDK mode and the stream are entered again.
+STATE_SILENCE_S = 1.0
+#: A failed ``streamon`` is sent again after this, doubling up to the maximum.
+STREAM_RETRY_S = 1.0
+STREAM_RETRY_MAX_S = 8.0
+ZERO_RC = "rc 0 0 0 0"
 VIDEO_TIMEOUT_S = 2.0
 VIDEO_WIDTH, VIDEO_HEIGHT = 960, 720
 
@@ -101,6 +120,22 @@ def as_pave_frame(unit: AccessUnit, number: int, arrival_s: float) -> PaveFrame:
         reserved3=bytes(12),
     )
     return PaveFrame(header, unit.data)
+
+
+@dataclass(frozen=True)
+class Intent:
+    """What the pilot wants of the Tello this tick (``TelloLink._intent_from`` makes it)."""
+
+    ready: bool
+    """False until the pilot has a status: nothing but SDK mode and the stream."""
+    keepalive: bool
+    """The control layer earns the keep-alive (or shuts down); the link also asks ``healthy``."""
+    fly: bool
+    """Be in the air: held high it takes off once per gesture; low, it lands."""
+    emergency: bool
+    """Cut the motors."""
+    motion: tuple[float, float, float, float] | None
+    """Sticks (roll, pitch, gaz, yaw in −1..1), or None to hover."""
 
 
 class _Datagrams(asyncio.DatagramProtocol):
@@ -198,6 +233,8 @@ class TelloLink:
         on_frame: OnFrame,
         clock: Callable[[], float] = time.monotonic,
         local_host: str = "0.0.0.0",
+        state_silence_s: float = STATE_SILENCE_S,
+        sink: Callable[[bytes], None] | None = None,
     ) -> None:
         self.host = host
         self.command_port = command_port
@@ -216,12 +253,19 @@ class TelloLink:
         self._cmd: asyncio.DatagramTransport | None = None
         self._drone_ip: str | None = None
         self._starting: asyncio.Lock | None = None
+        self.state_silence_s = state_silence_s
+        self._sink = sink
         self.sdk_mode = False
+        self._sdk_since_s = -math.inf
         self._next_sdk_s = -math.inf
-        self._stream_requested = False
+        self.streaming = False
+        self._next_stream_s = -math.inf
+        self._stream_backoff_s = STREAM_RETRY_S
         self._last_land_s = -math.inf
         self._emergency_sent = False
         self._withheld = False
+        self._takeoff_armed = True
+        self._sticks_zero = True
         self.last_state: TelloState | None = None
         self.last_state_s: float | None = None
         self.last_video_s: float | None = None
@@ -232,6 +276,7 @@ class TelloLink:
             "foreign": 0,
             "rc_sent": 0,
             "send_errors": 0,
+            "sdk_reentries": 0,
         }
         self.state = TelloStateSide(self)
         self.commands = TelloCommandLoop(self, rate_hz, clock)
@@ -300,6 +345,10 @@ class TelloLink:
     def _send(self) -> int:
         sent = 0
         for data in self.matcher.datagrams():
+            if self._sink is not None:
+                self._sink(data)
+                sent += 1
+                continue
             if self._cmd is None or self._drone_ip is None:
                 self.counters["send_errors"] += 1
                 continue
@@ -313,75 +362,137 @@ class TelloLink:
 
     def send_now(self, command: tc.Command) -> int:
         """Send ``command`` outside the tick (the daemon's last land)."""
-        self._handle(self.matcher.submit(command, self.clock()))
+        now = self.clock()
+        self._handle(self.matcher.submit(command, now), now)
         return self._send()
 
     # ---- the tick ---------------------------------------------------------------------------------
 
+    @staticmethod
+    def _intent_from(decision: Any) -> Intent:
+        """The one place the pilot's ``Decision`` is read (None: the pilot failed, land)."""
+        if decision is None:
+            return Intent(ready=True, keepalive=True, fly=False, emergency=False, motion=None)
+        return Intent(
+            ready=bool(decision.ready),
+            keepalive=bool(decision.shutting_down or decision.keepalive),
+            fly=bool(decision.takeoff_bit),
+            emergency=bool(decision.emergency_bit),
+            motion=decision.motion,
+        )
+
     def tick(self, now: float) -> int:
-        """One command-loop tick: the pilot's decision to the wire. Returns the datagrams sent."""
-        decision = self._decide(now)
-        self._handle(self.matcher.poll(now))
+        """One command-loop tick: the pilot's intent to the wire. Returns the datagrams sent."""
+        intent = self._intent_from(self._decide(now))
+        self._handle(self.matcher.poll(now), now)
+        self._watch_state(now)
+        if not intent.fly:
+            self._takeoff_armed = True  # released: the next hold is a fresh take-off gesture
         if not self.sdk_mode:
             if now >= self._next_sdk_s and self.matcher.waiting is None:
                 self._next_sdk_s = now + SDK_RETRY_S
-                self._handle(self.matcher.submit(tc.sdk_mode(), now))
+                self._handle(self.matcher.submit(tc.sdk_mode(), now), now)
             return self._send()
-        if not self._stream_requested:
-            self._stream_requested = True
-            self._handle(self.matcher.submit(tc.streamon(), now))
-        if decision is None:
-            self._land(now)
+        if not self.streaming and now >= self._next_stream_s:
+            self._next_stream_s = math.inf  # until it is answered
+            self._handle(self.matcher.submit(tc.streamon(), now), now)
+        if not intent.ready:
             return self._send()
-        if not decision.ready:
+        phase = self.tracker.phase
+        if intent.emergency:
+            if not self._emergency_sent:
+                self._emergency_sent = True
+                self._drop_queue("emergency")
+                self._handle(self.matcher.submit(tc.emergency(), now), now)
             return self._send()
-        shutting = bool(decision.shutting_down)
-        if not shutting and not (decision.keepalive and self._healthy(now)):
+        self._emergency_sent = False
+        if not intent.fly:
+            # Landing needs no health: a wedged daemon still lands (and retries) when asked to.
+            if phase in (TelloPhase.TAKING_OFF, TelloPhase.FLYING, TelloPhase.LANDING):
+                self._land(now)
+            return self._send()
+        earned = intent.keepalive and self._healthy(now)
+        if not earned:
             if not self._withheld:
                 # A Tello keeps its last sticks: zero them once, then silence (its 15 s rule lands).
                 self._withheld = True
-                log.warning("tello_keepalive_withheld", phase=self.tracker.phase)
-                if self.tracker.phase is TelloPhase.FLYING:
-                    self.matcher.submit(tc.rc(0, 0, 0, 0), now)
+                log.warning("tello_keepalive_withheld", phase=phase)
+                if phase is TelloPhase.FLYING:
+                    self._zero_sticks(now, "keepalive_withheld")
             return self._send()
         self._withheld = False
-        phase = self.tracker.phase
-        if decision.emergency_bit:
-            if not self._emergency_sent:
-                self._emergency_sent = True
-                self._handle(self.matcher.submit(tc.emergency(), now))
-        else:
-            self._emergency_sent = False
-        if not decision.takeoff_bit:
-            if phase in (TelloPhase.TAKING_OFF, TelloPhase.FLYING, TelloPhase.LANDING):
-                self._land(now)
-        elif phase is TelloPhase.LANDED and not self._busy("takeoff"):
-            self._handle(self.matcher.submit(tc.takeoff(), now))
-        if phase is TelloPhase.FLYING and decision.takeoff_bit:
-            motion = decision.motion
-            self.tracker.moving = motion is not None
-            roll, pitch, gaz, yaw = (0.0, 0.0, 0.0, 0.0) if motion is None else motion
-            try:
-                cmd = tc.rc(100 * roll, -100 * pitch, 100 * gaz, 100 * yaw)
-            except tc.TelloCommandValueError as err:
-                log.error("command_invalid", error=str(err), motion=motion)
-                cmd = tc.rc(0, 0, 0, 0)
-            self.counters["rc_sent"] += 1
-            self.matcher.submit(cmd, now)
+        if phase is TelloPhase.LANDED and self._takeoff_armed and self.matcher.idle():
+            self._takeoff_armed = False  # one take-off per gesture, refused or not
+            self._handle(self.matcher.submit(tc.takeoff(), now), now)
+        elif phase is TelloPhase.FLYING:
+            self._rc(intent.motion, now)
         return self._send()
+
+    def _rc(self, motion: tuple[float, float, float, float] | None, now: float) -> None:
+        self.tracker.moving = motion is not None
+        roll, pitch, gaz, yaw = (0.0, 0.0, 0.0, 0.0) if motion is None else motion
+        try:
+            cmd = tc.rc(100 * roll, -100 * pitch, 100 * gaz, 100 * yaw)
+        except tc.TelloCommandValueError as err:
+            log.error("command_invalid", error=str(err), motion=motion)
+            cmd = tc.rc(0, 0, 0, 0)
+        self.counters["rc_sent"] += 1
+        self._sticks_zero = cmd.text == ZERO_RC
+        self.matcher.submit(cmd, now)
+
+    def _zero_sticks(self, now: float, reason: str) -> None:
+        """``rc 0 0 0 0`` now: a Tello flies its last sticks until told otherwise."""
+        self.counters["rc_sent"] += 1
+        self._sticks_zero = True
+        log.info("tello_sticks_zeroed", reason=reason, phase=self.tracker.phase)
+        self.matcher.submit(tc.rc(0, 0, 0, 0), now)
+
+    def _watch_state(self, now: float) -> None:
+        """State lines silent for ``state_silence_s`` (Wi-Fi lost, the drone rebooted): enter SDK
+        mode and the stream again, with a fresh reassembler."""
+        if not self.sdk_mode:
+            return
+        last = max(self._sdk_since_s, -math.inf if self.last_state_s is None else self.last_state_s)
+        if now - last < self.state_silence_s:
+            return
+        log.warning("tello_state_silent", silent_s=round(now - last, 3), phase=self.tracker.phase)
+        if self.tracker.phase is TelloPhase.FLYING:
+            self._zero_sticks(now, "state_silent")
+        self.sdk_mode = False
+        self.streaming = False
+        self._next_sdk_s = -math.inf
+        self._next_stream_s = -math.inf
+        self._stream_backoff_s = STREAM_RETRY_S
+        self.reassembler = VideoReassembler()
+        self._drop_queue("state_silent")
+        self.counters["sdk_reentries"] += 1
 
     def _busy(self, name: str) -> bool:
         waiting = self.matcher.waiting
         return waiting is not None and waiting.name == name
 
+    def _drop_queue(self, reason: str) -> None:
+        dropped = self.matcher.clear()
+        if dropped:
+            log.info("tello_queue_cleared", reason=reason, dropped=[c.text for c in dropped])
+        for command in dropped:
+            self._unanswered(command)
+
+    def _unanswered(self, command: tc.Command) -> None:
+        """``command`` will never be answered (dropped from the queue, superseded)."""
+        if command.name == "streamon" and not self.streaming:
+            self._next_stream_s = -math.inf
+
     def _land(self, now: float) -> None:
         if now - self._last_land_s < LAND_RETRY_S:
             return
         self._last_land_s = now
-        self._handle(self.matcher.submit(tc.land(), now))
+        if not self._sticks_zero:
+            self._zero_sticks(now, "land")
+        self._drop_queue("land")
+        self._handle(self.matcher.submit(tc.land(), now), now)
 
-    def _handle(self, events: list[Event]) -> None:
-        h = self.last_state.h if self.last_state is not None else None
+    def _handle(self, events: list[Event], now: float) -> None:
         for e in events:
             change = None
             if isinstance(e, Sent):
@@ -395,15 +506,17 @@ class TelloLink:
                     reply=e.reply.text,
                     ok=e.reply.ok,
                     elapsed_s=round(e.elapsed_s, 3),
+                    ambiguous=e.ambiguous,
                 )
-                if e.command.name == "command" and e.reply.ok:
-                    self.sdk_mode = True
-                change = self.tracker.answered(e.command.name, e.reply.ok, h)
+                self._answered(e.command.name, e.reply.ok, e.reply.text, now)
+                change = self.tracker.answered(e.command.name, e.reply.ok)
             elif isinstance(e, TimedOut):
                 log.warning("tello_reply_timeout", command=e.command.text, waited_s=round(e.waited_s, 3))
-                change = self.tracker.answered(e.command.name, False, h)
+                self._answered(e.command.name, False, None, now)
+                change = self.tracker.answered(e.command.name, False)
             elif isinstance(e, Superseded):
                 log.info("tello_command_superseded", command=e.command.text, by=e.by.text)
+                self._unanswered(e.command)
             elif isinstance(e, Rejected):
                 log.warning("tello_command_rejected", command=e.command.text, reason=e.reason)
             elif isinstance(e, Discarded):
@@ -413,8 +526,29 @@ class TelloLink:
                     reply=None if e.reply is None else e.reply.text,
                     error=None if e.error is None else str(e.error),
                 )
-            if change is not None:
-                log.info("tello_phase_changed", old=change[0], new=change[1])
+            self._phase_changed(change, now)
+
+    def _answered(self, name: str, ok: bool, text: str | None, now: float) -> None:
+        if name == "command" and ok:
+            self.sdk_mode = True
+            self._sdk_since_s = now
+        elif name == "streamon":
+            if ok:
+                self.streaming = True
+                self._stream_backoff_s = STREAM_RETRY_S
+            else:
+                self._next_stream_s = now + self._stream_backoff_s
+                log.warning("tello_streamon_failed", reply=text, retry_in_s=self._stream_backoff_s)
+                self._stream_backoff_s = min(STREAM_RETRY_MAX_S, 2 * self._stream_backoff_s)
+        elif name == "takeoff" and not ok and self.tracker.phase is TelloPhase.TAKING_OFF:
+            log.warning("tello_takeoff_refused", reply=text, needs="a fresh take-off gesture")
+
+    def _phase_changed(self, change: Change | None, now: float, **fields: Any) -> None:
+        if change is None:
+            return
+        log.info("tello_phase_changed", old=change[0], new=change[1], **fields)
+        if change[0] is TelloPhase.FLYING and not self._sticks_zero:
+            self._zero_sticks(now, f"left_flying_for_{change[1]}")
 
     # ---- receiving --------------------------------------------------------------------------------
 
@@ -426,12 +560,22 @@ class TelloLink:
 
     def _on_reply(self, data: bytes, addr: tuple[str, int]) -> None:
         if self._from_drone(addr):
-            self._handle(self.matcher.receive(data, self.clock()))
+            self.feed_reply(data, self.clock())
 
     def _on_state_datagram(self, data: bytes, addr: tuple[str, int]) -> None:
-        if not self._from_drone(addr):
-            return
-        now = self.clock()
+        if self._from_drone(addr):
+            self.feed_state(data, self.clock())
+
+    def _on_video_datagram(self, data: bytes, addr: tuple[str, int]) -> None:
+        if self._from_drone(addr):
+            self.feed_video(data, self.clock())
+
+    def feed_reply(self, data: bytes, now: float) -> None:
+        """One datagram from the drone's command port (sans-IO entry: the socket calls it)."""
+        self._handle(self.matcher.receive(data, now), now)
+
+    def feed_state(self, data: bytes, now: float) -> None:
+        """One state datagram from the drone (sans-IO entry: the socket calls it)."""
         try:
             state = parse_state(data)
         except StateError as err:
@@ -446,14 +590,11 @@ class TelloLink:
         status, change = self.tracker.status(state)
         if first:
             log.info("tello_state_first", sdk=state.sdk, battery_pct=state.bat, h_cm=state.h)
-        if change is not None:
-            log.info("tello_phase_changed", old=change[0], new=change[1], h_cm=state.h)
+        self._phase_changed(change, now, h_cm=state.h, tof_cm=state.tof)
         self._on_status(status, now)
 
-    def _on_video_datagram(self, data: bytes, addr: tuple[str, int]) -> None:
-        if not self._from_drone(addr):
-            return
-        now = self.clock()
+    def feed_video(self, data: bytes, now: float) -> None:
+        """One video datagram from the drone (sans-IO entry: the socket calls it)."""
         self.last_video_s = now
         for unit in self.reassembler.feed(data):
             frame = as_pave_frame(unit, self.frames, now)

@@ -14,6 +14,10 @@ Replies carry no tag, so a late one would land on whatever was sent next (a take
     quiet     after a time-out nothing new is sent for ``late_guard_s``; any reply in that window is
               discarded as late (an urgent land/emergency still goes out at once and ends the window)
 
+An urgent command that supersedes a waiting one cannot tell the next reply from the superseded
+command's late one: that reply is ``Answered`` with ``ambiguous`` set, and the caller checks what the
+drone shows instead (``link/tello_status.py``).
+
 Theory of operation::
 
     submit(cmd) ─▶ rc:              datagram now, no wait
@@ -107,11 +111,16 @@ class Sent:
 
 @dataclass(frozen=True)
 class Answered:
-    """The reply to ``command``; ``reply.ok`` or an error text or the value read."""
+    """The reply to ``command``; ``reply.ok`` or an error text or the value read.
+
+    ``ambiguous``: ``command`` superseded one whose reply never came, so this reply may be that
+    one's (a take-off's late ``ok`` after our ``land``); the caller must not take it as proof.
+    """
 
     command: Command
     reply: Reply
     elapsed_s: float
+    ambiguous: bool = False
 
 
 @dataclass(frozen=True)
@@ -169,6 +178,7 @@ class ReplyMatcher:
         self._queue: deque[Command] = deque()
         self._outbox: list[bytes] = []
         self._waiting: Command | None = None
+        self._owed = False  # the waiting command superseded one whose reply may still come
         self._sent_at = 0.0
         self._quiet_until = float("-inf")
         self.counters = {"sent": 0, "answered": 0, "timeouts": 0, "discarded": 0, "rejected": 0}
@@ -196,6 +206,7 @@ class ReplyMatcher:
         self.counters["sent"] += 1
         if command.reply is not ReplyKind.NONE:
             self._waiting = command
+            self._owed = False
             self._sent_at = now
         return Sent(command, now)
 
@@ -205,10 +216,13 @@ class ReplyMatcher:
             return [self._send(command, now)]
         if command.urgent:
             events: list[Event] = []
+            owed = False
             if self._waiting is not None:
                 events.append(Superseded(self._waiting, command))
+                owed = True
             self._quiet_until = float("-inf")
             events.append(self._send(command, now))
+            self._owed = owed
             return events
         if len(self._queue) >= self._max_queue:
             self.counters["rejected"] += 1
@@ -233,7 +247,8 @@ class ReplyMatcher:
             return [self._discard(f"late (does not fit {waiting.name!r})", reply)]
         self._waiting = None
         self.counters["answered"] += 1
-        events: list[Event] = [Answered(waiting, reply, now - self._sent_at)]
+        events: list[Event] = [Answered(waiting, reply, now - self._sent_at, ambiguous=self._owed)]
+        self._owed = False
         events.extend(self.poll(now))
         return events
 

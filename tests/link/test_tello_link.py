@@ -21,15 +21,7 @@ from gesture_daemon.sim.faults import AtLoss
 from gesture_daemon.sim.lockstep import Lockstep
 from gesture_daemon.sim.tello_server import TelloSimulator, start_for_daemon
 
-
-@dataclass
-class Wants:
-    ready: bool = True
-    keepalive: bool = True
-    takeoff_bit: bool = False
-    emergency_bit: bool = False
-    motion: tuple[float, float, float, float] | None = None
-    shutting_down: bool = False
+from .tello_wants import Wants
 
 
 @dataclass

@@ -12,7 +12,7 @@ from gesture_daemon.control.events import (
     CTRL_TRANS_LANDING,
     CTRL_TRANS_TAKEOFF,
 )
-from gesture_daemon.link.tello_status import LANDED_LINES, TelloPhase, TelloStatusTracker
+from gesture_daemon.link.tello_status import LANDED_LINES, STEADY_LINES, TelloPhase, TelloStatusTracker
 from gesture_daemon.tello.state import parse_state
 
 GROUND = parse_state(
@@ -31,14 +31,16 @@ def test_found_landed_then_a_full_flight() -> None:
     assert t.sent("takeoff") == (TelloPhase.LANDED, TelloPhase.TAKING_OFF)
     status, _ = t.status(GROUND)
     assert status.ctrl_state == CTRL_TRANS_TAKEOFF and status.flying
-    assert t.answered("takeoff", True, 100) == (TelloPhase.TAKING_OFF, TelloPhase.FLYING)
+    assert t.answered("takeoff", True) == (TelloPhase.TAKING_OFF, TelloPhase.FLYING)
     status, _ = t.status(UP)
     assert status.airborne and status.ctrl_state == CTRL_HOVERING and status.altitude_m == 1.0
     t.moving = True
     assert t.status(UP)[0].ctrl_state == CTRL_FLYING
     t.sent("land")
     assert t.status(UP)[0].ctrl_state == CTRL_TRANS_LANDING
-    t.answered("land", True, 0)
+    assert t.answered("land", True) is None  # the last line says 100 cm: not proof
+    assert t.status(GROUND)[0].ctrl_state == CTRL_TRANS_LANDING
+    assert t.answered("land", True) == (TelloPhase.LANDING, TelloPhase.LANDED)
     assert t.status(GROUND)[0].landed
 
 
@@ -46,14 +48,15 @@ def test_failed_takeoff_on_the_ground_is_landed() -> None:
     t = TelloStatusTracker()
     t.status(GROUND)
     t.sent("takeoff")
-    assert t.answered("takeoff", False, 0) == (TelloPhase.TAKING_OFF, TelloPhase.LANDED)
+    assert t.answered("takeoff", False) == (TelloPhase.TAKING_OFF, TelloPhase.LANDED)
 
 
 def test_timed_out_takeoff_in_the_air_is_flying() -> None:
     t = TelloStatusTracker()
     t.status(GROUND)
     t.sent("takeoff")
-    assert t.answered("takeoff", False, 95) == (TelloPhase.TAKING_OFF, TelloPhase.FLYING)
+    t.status(replace(UP, h=95))
+    assert t.answered("takeoff", False) == (TelloPhase.TAKING_OFF, TelloPhase.FLYING)
 
 
 def test_landing_by_itself_is_noticed() -> None:
@@ -87,3 +90,40 @@ def test_high_temperature_is_a_drone_fault() -> None:
     t = TelloStatusTracker()
     assert not t.status(UP)[0].software_fault
     assert t.status(replace(UP, temph=86))[0].software_fault
+
+
+def test_h_at_zero_with_tof_up_is_not_landed() -> None:
+    """Below the take-off point (a table or hand launch): ``h`` alone is no landing."""
+    t = TelloStatusTracker()
+    t.status(UP)
+    for _ in range(3 * LANDED_LINES):
+        assert t.status(replace(UP, h=-2, tof=60))[1] is None
+    assert t.phase is TelloPhase.FLYING
+
+
+def test_up_again_after_landed_is_flying() -> None:
+    t = TelloStatusTracker()
+    t.status(GROUND)
+    assert t.status(UP)[1] is None  # one line is not enough
+    t.status(UP)
+    assert t.status(UP)[1] == (TelloPhase.LANDED, TelloPhase.FLYING)
+
+
+def test_steady_lines_end_a_take_off_without_its_reply() -> None:
+    t = TelloStatusTracker()
+    t.status(GROUND)
+    t.sent("takeoff")
+    for _ in range(5):
+        assert t.status(replace(UP, h=50, vgz=-5))[1] is None  # still climbing
+    for _ in range(STEADY_LINES - 1):
+        assert t.status(UP)[1] is None
+    assert t.status(UP)[1] == (TelloPhase.TAKING_OFF, TelloPhase.FLYING)
+
+
+def test_ground_lines_during_take_off_are_not_landed() -> None:
+    t = TelloStatusTracker()
+    t.status(GROUND)
+    t.sent("takeoff")
+    for _ in range(3 * LANDED_LINES):
+        assert t.status(GROUND)[1] is None
+    assert t.phase is TelloPhase.TAKING_OFF

@@ -168,7 +168,13 @@ def test_urgent_land_supersedes_takeoff() -> None:
     assert sent(events) == ["land"]
     assert m.datagrams() == [b"takeoff", b"land"]
     events = m.receive(b"ok", 2.0)
-    assert isinstance(events[0], Answered) and events[0].command.text == "land"
+    # the ok may be the take-off's (late): matched to the land, but flagged so that it proves nothing
+    assert isinstance(events[0], Answered) and events[0].command.text == "land" and events[0].ambiguous
+    events = m.receive(b"ok", 2.5)  # the queued streamon went out after the land's reply
+    assert isinstance(events[0], Answered) and events[0].command.text == "streamon"
+    m.submit(tc.land(), 3.0)  # superseding nothing: its reply is its own
+    events = m.receive(b"ok", 4.0)
+    assert isinstance(events[0], Answered) and not events[0].ambiguous
 
 
 def test_urgent_goes_out_during_quiet_window() -> None:
