@@ -3,7 +3,7 @@
 
 # The drone link.
 drone:
-  # Which drone flies: `ardrone2` (Parrot AR.Drone 2.0) or `tello` (DJI/Ryze Tello, SDK 1.3 to 3.0). `tello` changes the defaults of `host` (192.168.10.1), the ports (8889/8890/11111) and `vision.camera` (960x720, 82.6°). Default: ardrone2.
+  # Which drone flies: `ardrone2` (Parrot AR.Drone 2.0) or `tello` (DJI/Ryze Tello, SDK 1.3 to 3.0). `tello` changes the defaults of `host` (192.168.10.1), the ports (8889/8890/11111), `vision.camera` (960x720, 82.6°) and the state-loss failsafe (`watchdog.navdata_hover_s` 1.0 s, `watchdog.navdata_land_s` 5.0 s: 10 and 50 state lines). Default: ardrone2.
   model: ardrone2
   # Drone IP address, or `sim` to start the built-in simulator on loopback. Default: 192.168.1.1.
   host: 192.168.1.1
@@ -263,9 +263,9 @@ control:
 
 # Failsafes.
 watchdog:
-  # Navdata silent this long: hover, in seconds. Default: 0.5.
+  # Navdata (Tello: state lines) silent this long: hover, in seconds (Tello: 1.0). Default: 0.5.
   navdata_hover_s: 0.5
-  # Navdata silent this long: land, in seconds. Default: 5.0.
+  # Navdata (Tello: state lines) silent this long: land, in seconds (Tello: 5.0). Default: 5.0.
   navdata_land_s: 5.0
   # No decodable video this long: hover, in seconds. Default: 1.0.
   video_hover_s: 1.0

@@ -61,6 +61,10 @@ TELLO_DRONE_DEFAULTS: dict[str, Any] = {
 }
 #: The Tello's camera: 960x720 and an 82.6° diagonal field of view (DJI's figure).
 TELLO_CAMERA_DEFAULTS: dict[str, Any] = {"width_px": 960, "height_px": 720, "diagonal_fov_deg": 82.6}
+#: The Tello's failsafe timings, from its 10 Hz state lines (the AR.Drone's demo navdata is 15 Hz and
+#: its 0.5 s would be five lines, one late datagram from a hover): hover after 10 silent lines (1 s,
+#: when the link also enters SDK mode again), land after 50 (5 s: two SDK re-entries tried first).
+TELLO_WATCHDOG_DEFAULTS: dict[str, Any] = {"navdata_hover_s": 1.0, "navdata_land_s": 5.0}
 
 
 def _with_defaults(data: Any, defaults: dict[str, Any]) -> Any:
@@ -79,7 +83,8 @@ class DroneConfig(_Model):
         "ardrone2",
         description="Which drone flies: `ardrone2` (Parrot AR.Drone 2.0) or `tello` (DJI/Ryze Tello, "
         "SDK 1.3 to 3.0). `tello` changes the defaults of `host` (192.168.10.1), the ports "
-        "(8889/8890/11111) and `vision.camera` (960x720, 82.6°).",
+        "(8889/8890/11111), `vision.camera` (960x720, 82.6°) and the state-loss failsafe "
+        "(`watchdog.navdata_hover_s` 1.0 s, `watchdog.navdata_land_s` 5.0 s: 10 and 50 state lines).",
     )
     host: str = Field(
         "192.168.1.1",
@@ -550,8 +555,14 @@ class ControlConfig(_Model):
 class WatchdogConfig(_Model):
     """Failsafe thresholds. The most severe active rule wins; land latches."""
 
-    navdata_hover_s: float = Field(0.5, gt=0, description="Navdata silent this long: hover, in seconds.")
-    navdata_land_s: float = Field(5.0, gt=0, description="Navdata silent this long: land, in seconds.")
+    navdata_hover_s: float = Field(
+        0.5,
+        gt=0,
+        description="Navdata (Tello: state lines) silent this long: hover, in seconds (Tello: 1.0).",
+    )
+    navdata_land_s: float = Field(
+        5.0, gt=0, description="Navdata (Tello: state lines) silent this long: land, in seconds (Tello: 5.0)."
+    )
     video_hover_s: float = Field(1.0, gt=0, description="No decodable video this long: hover, in seconds.")
     video_land_s: float = Field(10.0, gt=0, description="No decodable video this long: land, in seconds.")
     min_safe_distance_m: float = Field(
@@ -753,8 +764,9 @@ class Settings(_Model):
 
     @model_validator(mode="before")
     @classmethod
-    def _tello_camera(cls, data: Any) -> Any:
-        """``drone.model: tello``: the camera defaults are the Tello's (keys set in the file win)."""
+    def _tello_defaults(cls, data: Any) -> Any:
+        """``drone.model: tello``: the camera and failsafe defaults are the Tello's (keys set in the
+        file win)."""
         if not isinstance(data, dict):
             return data
         drone = data.get("drone")
@@ -763,10 +775,15 @@ class Settings(_Model):
         vision = data.get("vision")
         if vision is None:
             vision = {}
-        if not isinstance(vision, dict):
+        watchdog = data.get("watchdog")
+        if not isinstance(vision, dict) or not isinstance(watchdog, dict | None):
             return data
         camera = _with_defaults(vision.get("camera"), TELLO_CAMERA_DEFAULTS)
-        return {**data, "vision": {**vision, "camera": camera}}
+        return {
+            **data,
+            "vision": {**vision, "camera": camera},
+            "watchdog": _with_defaults(watchdog, TELLO_WATCHDOG_DEFAULTS),
+        }
 
 
 @dataclass(frozen=True)

@@ -164,3 +164,13 @@ def test_drone_model_unknown_names_the_key() -> None:
         parse_settings({"drone": {"model": "mavic"}})
     (problem,) = info.value.problems
     assert problem.path == "drone.model" and "'tello'" in problem.expected
+
+
+def test_drone_model_tello_brings_its_failsafe_timings() -> None:
+    """Ten and fifty of the Tello's 10 Hz state lines; the AR.Drone keeps its own."""
+    w = parse_settings({"drone": {"model": "tello"}}).watchdog
+    assert (w.navdata_hover_s, w.navdata_land_s) == (1.0, 5.0)
+    assert Settings().watchdog.navdata_hover_s == 0.5
+    w = parse_settings({"drone": {"model": "tello"}, "watchdog": {"navdata_hover_s": 0.8}}).watchdog
+    assert (w.navdata_hover_s, w.navdata_land_s) == (0.8, 5.0)
+    assert load_settings(ROOT / "config-tello.yaml").watchdog.navdata_hover_s == 1.0

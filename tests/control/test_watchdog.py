@@ -211,3 +211,17 @@ def test_every_rule_logs_its_trigger_and_its_clear(wd: Watchdog) -> None:
     assert [(e.event, e.fields["rule"]) for e in logs] == [("failsafe_cleared", "video_silent")]
     assert wd.trigger_counts["video_silent"] == 1
     assert set(wd.trigger_counts) == set(RULES)
+
+
+def test_tello_state_lines_late_by_a_few_do_not_hover() -> None:
+    """The Tello's state is 10 Hz: five lines missing (0.5 s, the AR.Drone's hover) is no failsafe,
+    ten (its ``navdata_hover_s``) hovers, fifty lands."""
+    from gesture_daemon.config import parse_settings
+
+    s = parse_settings({"drone": {"model": "tello"}})
+    wd = Watchdog(s.watchdog, s.control)
+    assert run(wd, healthy(10.6, last_navdata_s=10.0)).active == ()
+    v = run(wd, healthy(11.05, last_navdata_s=10.0))
+    assert v.active == ("navdata_silent",) and v.action is FailsafeAction.HOVER
+    v = run(wd, healthy(15.05, last_navdata_s=10.0))
+    assert v.action is FailsafeAction.LAND and "navdata_lost" in v.active
