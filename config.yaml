@@ -53,6 +53,8 @@ drone:
   altitude_max_mm: 3000
   # Fly with the outdoor limits (`control:outdoor`). Default: false.
   outdoor: false
+  # Tello: when the daemon's core dies, its last-ditch landing (`command` + `land` for 2 s) ends with `emergency` (the motors stop and the drone falls). Default: false.
+  tello_last_ditch_emergency: false
 
 # The frame pipeline.
 video:

@@ -161,6 +161,11 @@ class DroneConfig(_Model):
         3000, ge=500, le=100000, description="Drone-side altitude limit (`control:altitude_max`), in mm."
     )
     outdoor: bool = Field(False, description="Fly with the outdoor limits (`control:outdoor`).")
+    tello_last_ditch_emergency: bool = Field(
+        False,
+        description="Tello: when the daemon's core dies, its last-ditch landing (`command` + `land` for 2 s) "
+        "ends with `emergency` (the motors stop and the drone falls).",
+    )
 
     @model_validator(mode="before")
     @classmethod

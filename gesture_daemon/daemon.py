@@ -63,6 +63,7 @@ from gesture_daemon.link.command_loop import CommandLoop
 from gesture_daemon.link.h264 import DecodedFrame, H264Decoder
 from gesture_daemon.link.navdata_link import NavdataLink
 from gesture_daemon.link.tello_link import TelloLink, TelloStateSide, TelloVideoSide
+from gesture_daemon.link.tello_link import last_ditch_land as tello_last_ditch_land
 from gesture_daemon.link.video_link import VideoLink
 from gesture_daemon.logs import get_logger
 from gesture_daemon.recorder.recorder import Recorder, record_root
@@ -846,13 +847,7 @@ class Daemon:
 
     async def _last_ditch_land_tello(self) -> None:
         d = self.settings.drone
-        try:
-            with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:
-                for _ in range(10):
-                    sock.sendto(b"land", (d.host, d.at_port))
-                    await asyncio.sleep(0.2)
-        except OSError as err:
-            self.log.error("last_ditch_land_failed", error=str(err))
+        await tello_last_ditch_land(d.host, d.at_port, emergency=d.tello_last_ditch_emergency)
 
     def summary_dict(self) -> dict[str, Any]:
         """The run summary (counters, latencies, pictures; the simulated drone's track when simulating)."""

@@ -13,7 +13,11 @@ navdata ever arrives, for its whole timeout, and only then says it could not con
 fast: without ``--config``, ctl takes the ``drone:`` defaults from ``LinkParams`` and imports
 neither pydantic nor YAML (a test keeps ``LinkParams()`` equal to ``config.DroneConfig()``).
 
-What each command sends per tick (besides the navdata link's CONFIG / CTRL / COMWDG)::
+A Tello (``--model tello``, or a config whose ``drone.model`` is ``tello``; a mismatch of the two
+is refused) gets ``land`` and ``emergency`` in its own SDK (``commands/ctl_tello.py``: ``command``
+then the word, repeated, confirmed by its state lines); the other commands refuse a Tello.
+
+What each command sends per tick to an AR.Drone (besides the navdata link's CONFIG / CTRL / COMWDG)::
 
     status          nothing else (one readable line a second; --json: every packet as a JSON line)
     takeoff         REF take-off + PCMD hover, once navdata shows no emergency and the drone landed
@@ -145,6 +149,7 @@ def describe(nav: Navdata | None) -> str:
 class LinkParams:
     """What ctl needs of the ``drone:`` config section; the defaults are ``DroneConfig()``'s."""
 
+    model: str = "ardrone2"
     host: str = "192.168.1.1"
     at_port: int = 5556
     navdata_port: int = 5554
@@ -613,6 +618,11 @@ def register(sub: Any) -> None:
     p = sub.add_parser("ctl", help="manual remote: status, takeoff, land, hover, emergency, ...")
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--config", metavar="FILE", help="read the drone section of this config file")
+    common.add_argument(
+        "--model",
+        choices=["ardrone2", "tello"],
+        help="which drone (default from the config: ardrone2); a config saying another is refused",
+    )
     common.add_argument("--host", help="drone address (default from the config: 192.168.1.1)")
     common.add_argument("--at-port", type=int, metavar="P", help="AT command UDP port (5556)")
     common.add_argument("--navdata-port", type=int, metavar="P", help="navdata UDP port (5554)")
@@ -651,11 +661,23 @@ def register(sub: Any) -> None:
     p.set_defaults(func=run)
 
 
+#: ``--model tello`` without a config: the Tello's address and ports (``config.TELLO_DRONE_DEFAULTS``).
+TELLO_LINK = LinkParams(model="tello", host="192.168.10.1", at_port=8889, navdata_port=8890)
+
+
 def _drone_config(args: argparse.Namespace) -> LinkParams:
+    model = getattr(args, "model", None)
     if args.config:
         from gesture_daemon.config import load_settings  # pydantic and YAML only for a config file
 
         drone = LinkParams.from_drone(load_settings(args.config).drone)
+        if model is not None and model != drone.model:
+            raise UserInputError(
+                f"--model {model} but {args.config} says drone.model: {drone.model}; refusing to "
+                f"send {model} commands to a {drone.model} (drop --model, or use the right config)"
+            )
+    elif model == "tello":
+        drone = TELLO_LINK
     else:
         drone = LinkParams()
     changes: dict[str, Any] = {}
@@ -694,6 +716,8 @@ def run(args: argparse.Namespace) -> int:
     elif args.ctl_command == "config":
         _check_config_request(args)
     drone = _drone_config(args)
+    if drone.model == "tello" and args.ctl_command not in ("land", "emergency"):
+        raise UserInputError(f"ctl {args.ctl_command} does not speak to a Tello yet (land and emergency do)")
     busy = [m for m in live_markers() if m.flies(drone.host, drone.at_port)]
     if busy:
         who = f"pid {busy[0].pid}" if busy[0].pid is not None else f"see {busy[0].path}"
@@ -711,7 +735,15 @@ def run(args: argparse.Namespace) -> int:
             )
             return EXIT_DAEMON_RUNNING
     with logs_to_stderr(args.log_level):
-        outcome = asyncio.run(_run(args, drone))
+        if drone.model == "tello":
+            from gesture_daemon.commands.ctl_tello import run_tello
+
+            code, message = run_tello(
+                args.ctl_command, drone.host, drone.at_port, drone.navdata_port, args.timeout
+            )
+            outcome = Outcome(code, message)
+        else:
+            outcome = asyncio.run(_run(args, drone))
     if outcome.message:
         stream = sys.stdout if outcome.code == EXIT_OK else sys.stderr
         prefix = "" if outcome.code == EXIT_OK else f"gesture-daemon ctl {args.ctl_command}: "

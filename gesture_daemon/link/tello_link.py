@@ -138,6 +138,33 @@ class Intent:
     """Sticks (roll, pitch, gaz, yaw in −1..1), or None to hover."""
 
 
+LAST_DITCH_ROUNDS = 10
+LAST_DITCH_GAP_S = 0.2
+
+
+async def last_ditch_land(host: str, port: int, *, emergency: bool) -> int:
+    """The daemon's core died: from a fresh socket, ``command`` (SDK mode, in case a reboot lost it)
+    and ``land`` LAST_DITCH_ROUNDS times LAST_DITCH_GAP_S apart, then ``emergency`` three times only
+    when ``emergency`` (``drone.tello_last_ditch_emergency``: the motors stop, it falls). Returns the
+    datagrams sent; an ``OSError`` (no route) is logged, not raised."""
+    sent = 0
+    log.warning("tello_last_ditch_land", host=host, port=port, emergency=emergency)
+    try:
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:
+            for _ in range(LAST_DITCH_ROUNDS):
+                for data in (b"command", b"land"):
+                    sock.sendto(data, (host, port))
+                    sent += 1
+                await asyncio.sleep(LAST_DITCH_GAP_S)
+            if emergency:
+                for _ in range(3):
+                    sock.sendto(b"emergency", (host, port))
+                    sent += 1
+    except OSError as err:
+        log.error("last_ditch_land_failed", error=str(err), sent=sent)
+    return sent
+
+
 class _Datagrams(asyncio.DatagramProtocol):
     def __init__(self, deliver: Callable[[bytes, tuple[str, int]], None]) -> None:
         self._deliver = deliver
