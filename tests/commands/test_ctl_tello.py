@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import asyncio
 import socket
-import subprocess
 import sys
 from pathlib import Path
 
@@ -16,6 +15,8 @@ from gesture_daemon.commands.panic import LAND_REF, TELLO_PANIC, panic_plan
 from gesture_daemon.config import Settings
 from gesture_daemon.sim.tello_server import start_for_daemon
 from gesture_daemon.tello.replies import classify_reply
+
+from .cli_run import drain, run_cli
 
 ROOT = Path(__file__).resolve().parents[2]
 TELLO_CONFIG = str(ROOT / "config-tello.yaml")
@@ -122,24 +123,12 @@ def test_ctl_land_model_tello_sends_the_sdk_pair_first_and_keeps_at_it() -> None
     state_port = state.getsockname()[1]
     state.close()  # free: ctl binds it and hears nothing
     try:
-        done = subprocess.run(
-            [
-                *(sys.executable, "-m", "gesture_daemon.cli", "ctl", "land", "--model", "tello"),
-                *("--host", "127.0.0.1", "--at-port", str(drone.getsockname()[1])),
-                *("--navdata-port", str(state_port), "--timeout", "0.5"),
-            ],
-            capture_output=True,
-            text=True,
-            timeout=120,
-            check=False,
+        done = run_cli(
+            *("ctl", "land", "--model", "tello", "--host", "127.0.0.1"),
+            *("--at-port", str(drone.getsockname()[1])),
+            *("--navdata-port", str(state_port), "--timeout", "0.5"),
         )
-        drone.settimeout(0.0)
-        datagrams = []
-        while True:
-            try:
-                datagrams.append(drone.recv(4096))
-            except BlockingIOError:
-                break
+        datagrams = drain(drone)
     finally:
         drone.close()
     assert done.returncode == 1, done.stderr

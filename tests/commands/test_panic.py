@@ -14,6 +14,8 @@ import pytest
 from gesture_daemon.commands.ctl import LinkParams
 from gesture_daemon.commands.panic import DEFAULT_AT_PORT, DEFAULT_HOST, LAND_REF, land_target
 
+from .cli_run import drain, run_cli
+
 
 @pytest.mark.parametrize(
     ("words", "target"),
@@ -63,25 +65,12 @@ def test_ctl_land_sends_the_early_land_first_then_the_real_loop_lands() -> None:
     silent_navdata = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     silent_navdata.bind(("127.0.0.1", 0))
     try:
-        done = subprocess.run(
-            [
-                *(sys.executable, "-m", "gesture_daemon.cli"),
-                *("ctl", "land", "--host", "127.0.0.1", "--timeout", "0.5"),
-                *("--at-port", str(drone.getsockname()[1])),
-                *("--navdata-port", str(silent_navdata.getsockname()[1])),
-            ],
-            capture_output=True,
-            text=True,
-            timeout=120,
-            check=False,
+        done = run_cli(
+            *("ctl", "land", "--host", "127.0.0.1", "--timeout", "0.5"),
+            *("--at-port", str(drone.getsockname()[1])),
+            *("--navdata-port", str(silent_navdata.getsockname()[1])),
         )
-        drone.settimeout(0.0)
-        datagrams = []
-        while True:
-            try:
-                datagrams.append(drone.recv(65536))
-            except BlockingIOError:
-                break
+        datagrams = drain(drone)
     finally:
         drone.close()
         silent_navdata.close()
