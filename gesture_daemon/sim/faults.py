@@ -23,6 +23,8 @@ Fault types (``fault:`` key) and what each does on the wire:
 | ``reboot`` | | drone power-cycles: navdata back to bootstrap, sequences restart, config reset, TCP closed; silent for ``duration`` |
 | ``reply_loss`` | ``percent`` | Tello only: that share of command replies is lost (the command itself is carried out) |
 | ``wifi_loss`` | | Tello only: nothing in or out (commands, replies, state, video); the drone flies on its own rules |
+| ``imu_invalid`` | | Tello only: ``takeoff`` is refused with ``error No valid imu`` (a drone not settled or not calibrated) |
+| ``odd_first_reply`` | | Tello only: the first ``command`` after power-on is answered with the 32-byte binary packet starting 0xCC instead of ``ok`` (SDK mode is entered all the same) |
 
 On the Tello simulator ``at_*`` faults and ``latency`` ``at`` act on its commands, ``navdata_*`` and
 ``latency`` ``navdata`` on its state lines, and ``tcp_drop`` does nothing (there is no TCP).
@@ -118,6 +120,14 @@ class WifiLoss(_Fault):
     fault: Literal["wifi_loss"] = "wifi_loss"
 
 
+class ImuInvalid(_Fault):
+    fault: Literal["imu_invalid"] = "imu_invalid"
+
+
+class OddFirstReply(_Fault):
+    fault: Literal["odd_first_reply"] = "odd_first_reply"
+
+
 Fault = Annotated[
     AtLoss
     | NavdataLoss
@@ -132,7 +142,9 @@ Fault = Annotated[
     | Wind
     | Reboot
     | ReplyLoss
-    | WifiLoss,
+    | WifiLoss
+    | ImuInvalid
+    | OddFirstReply,
     Field(discriminator="fault"),
 ]
 """Any fault; ``fault`` picks the class."""
@@ -210,6 +222,12 @@ class ActiveFaults:
 
     def wifi_lost(self) -> bool:
         return self.is_active(WifiLoss)
+
+    def imu_invalid(self) -> bool:
+        return self.is_active(ImuInvalid)
+
+    def odd_first_reply(self) -> bool:
+        return self.is_active(OddFirstReply)
 
     def delay_s(self, channel: Literal["at", "navdata", "video"]) -> float:
         """Added latency for one datagram/frame on ``channel``, in seconds (0 when none)."""

@@ -13,6 +13,21 @@ Stick mapping (``rc a b c d``, each −100..100) onto the body's progressive com
 
     roll = a/100   pitch = −b/100 (forward is nose down)   gaz = c/100   yaw = d/100
 
+Habits of real drones it copies (the faults ``imu_invalid`` and ``odd_first_reply`` switch the first
+two on, see ``sim/faults.py``)::
+
+    odd first reply     the first ``command`` after power-on answered with a 32-byte packet
+                        starting 0xCC instead of ``ok`` (SDK mode entered all the same)
+    no valid imu        ``takeoff`` refused with ``error No valid imu``
+    land while taking   ignored, unanswered: the take-off goes on and answers ``ok`` when it
+    off                 hovers. What is known: users of public clients report a ``land`` sent
+                        1-3 s after ``takeoff`` ignored until the take-off has ended (SMerrony/tello
+                        issue 12: "not accepting the land command until it has finished"), and
+                        djitellopy users a land that "does not land even if it responds true";
+                        whether a real Tello answers the ignored ``land`` at all is not known.
+    reboot              SDK mode and the stream dropped: no state or video until ``command`` and
+                        ``streamon`` again
+
 Known gaps: ``flip``, ``go``, ``curve`` and the mission-pad commands answer ``error`` (not modelled).
 """
 
@@ -31,6 +46,8 @@ AUTO_LAND_S = 15.0
 TAKEOFF_MIN_BATTERY_PCT = 10.0
 STATE_PERIOD_S = 0.1
 SERIAL = "0TQSIMULATED01"
+#: What some Tellos answer the first ``command`` with (its bytes after the mark are not understood).
+ODD_FIRST_REPLY = bytes([0xCC, 0x18, 0x01, 0xB9, 0x88, 0x56]) + bytes(26)
 MAX_OUTBOX = 32
 TOF_MAX_CM = 800
 TOF_OUT_OF_RANGE = 6553
@@ -61,7 +78,17 @@ class TelloFirmware(SimDrone):
         self.rc_stick = Pcmd()
         self.last_command_s: float | None = None
         self.motor_on_s = 0.0
-        self.counters = {"commands": 0, "ignored_before_sdk": 0, "rc": 0, "auto_lands": 0, "refused": 0}
+        self.counters = {
+            "commands": 0,
+            "ignored_before_sdk": 0,
+            "rc": 0,
+            "auto_lands": 0,
+            "refused": 0,
+            "lands_ignored": 0,
+        }
+        self.imu_invalid = False  # the simulator sets these two from its faults
+        self.odd_first_reply = False
+        self._greeted = False  # a command answered since power-on
 
     def com_watchdog_s(self) -> float:
         """The AR.Drone's 2 s hover rule does not exist on a Tello (it has the 15 s auto-land)."""
@@ -74,6 +101,7 @@ class TelloFirmware(SimDrone):
         self.pending = None
         self.rc_stick = Pcmd()
         self.last_command_s = None
+        self._greeted = False
 
     # ---- commands ---------------------------------------------------------------------------------
 
@@ -109,7 +137,12 @@ class TelloFirmware(SimDrone):
         airborne = s.phase in AIRBORNE and s.phase is not Phase.LANDING
         if name == "command":
             self.sdk_mode = True
-            self._reply("ok")
+            if self.odd_first_reply and not self._greeted:
+                self.outbox.append(ODD_FIRST_REPLY)
+                self.events.emit("sim_tello_odd_reply", now, level="warning")
+            else:
+                self._reply("ok")
+            self._greeted = True
         elif name == "takeoff":
             self._takeoff(now)
         elif name == "land":
@@ -158,12 +191,22 @@ class TelloFirmware(SimDrone):
             self.events.emit("sim_command_refused", now, name="takeoff", reason="battery_low")
             self._reply("error")
             return
+        if self.imu_invalid:
+            self.counters["refused"] += 1
+            self.events.emit("sim_command_refused", now, name="takeoff", reason="no_valid_imu")
+            self._reply("error No valid imu")
+            return
         self.takeoff_bit = True
         self.rc_stick = Pcmd()
         self.pending = _Pending("takeoff")
 
     def _land(self, now: float) -> None:
         s = self.model.state
+        if self.pending is not None and self.pending.name == "takeoff":
+            # A Tello takes no land until its take-off has ended (see the module docstring).
+            self.counters["lands_ignored"] += 1
+            self.events.emit("sim_tello_land_ignored", now, level="warning", reason="taking_off")
+            return
         self.rc_stick = Pcmd()
         if s.phase not in AIRBORNE:
             self.pending = None

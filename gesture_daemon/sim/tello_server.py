@@ -205,7 +205,10 @@ class TelloSimulator(Simulator):
 
     def _on_command(self, data: bytes, now: float) -> None:
         self._maybe_connect_start(now)
-        self.tello.handle_command(data, now)
+        fw = self.tello
+        fw.imu_invalid = self._faults.imu_invalid()
+        fw.odd_first_reply = self._faults.odd_first_reply()
+        fw.handle_command(data, now)
         self._flush_replies()
 
     def _flush_replies(self) -> None:

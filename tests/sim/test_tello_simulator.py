@@ -8,7 +8,7 @@ from collections.abc import AsyncIterator
 import pytest
 
 from gesture_daemon.config import Settings
-from gesture_daemon.sim.faults import Battery, ReplyLoss, WifiLoss
+from gesture_daemon.sim.faults import Battery, ImuInvalid, OddFirstReply, Reboot, ReplyLoss, WifiLoss
 from gesture_daemon.sim.lockstep import Lockstep
 from gesture_daemon.sim.tello_server import TelloPorts, TelloSimulator
 from gesture_daemon.tello.replies import ReplyType
@@ -143,3 +143,51 @@ async def test_auto_land_after_fifteen_silent_seconds(client: TelloClient) -> No
         assert 14.999 <= event["t_s"] - t0 <= 15.1  # event times are rounded to 0.1 ms
     finally:
         await sim.stop()
+
+
+async def test_odd_first_reply_then_ok(sim: TelloSimulator, client: TelloClient) -> None:
+    sim.inject(OddFirstReply())
+    first = await client.ask("command")
+    assert first.type is ReplyType.BINARY and first.text.startswith("cc")
+    assert (await client.ask("command")).ok  # only the first after power-on
+    await client.state()  # SDK mode was entered all the same
+
+
+async def test_imu_invalid_refuses_takeoff_while_it_lasts(sim: TelloSimulator, client: TelloClient) -> None:
+    assert (await client.ask("command")).ok
+    sim.inject(ImuInvalid(duration=60))
+    reply = await client.ask("takeoff")
+    assert reply.type is ReplyType.ERROR and reply.text == "error No valid imu"
+    assert sim.state()["phase"] == "landed" and sim.state()["tello"]["refused"] == 1
+
+
+async def test_land_while_taking_off_is_ignored_and_the_takeoff_answers(
+    sim: TelloSimulator, client: TelloClient
+) -> None:
+    assert (await client.ask("command")).ok
+    client.send("takeoff")
+    await sim.wait_for(lambda snap: snap["phase"] == "takeoff", 5.0)
+    client.send("land")
+    reply = await client.reply(20.0)  # the only reply: the take-off's, once it hovers
+    assert reply.ok and sim.state()["phase"] == "hovering"
+    assert sim.state()["tello"]["lands_ignored"] == 1
+    assert (await client.ask("land", timeout_s=20.0)).ok  # taken once it hovers
+    assert sim.state()["phase"] == "landed"
+
+
+async def test_reboot_drops_sdk_mode_until_command_and_streamon(
+    sim: TelloSimulator, client: TelloClient
+) -> None:
+    assert (await client.ask("command")).ok
+    assert (await client.ask("streamon")).ok
+    await client.access_units(1)
+    sim.inject(Reboot(duration=0.5))
+    await sim.wait_for(lambda snap: not snap["sdk_mode"] and not snap["streaming"], 5.0)
+    await sim.wait_for(lambda snap: not snap["rebooting"], 5.0)
+    sent = sim.state()["state_sent"]
+    client.send("battery?")  # not taken before command
+    assert (await client.ask("command", timeout_s=5.0)).ok
+    assert sim.state()["tello"]["ignored_before_sdk"] >= 1
+    snap = await sim.wait_for(lambda snap: snap["state_sent"] > sent, 5.0)  # state lines again
+    assert not snap["streaming"]
+    assert (await client.ask("streamon")).ok
