@@ -9,7 +9,8 @@ motors cut), but what the drone shows wins over any reply, because replies carry
 one can answer the wrong command (a take-off's ``ok`` arriving after our ``land``)::
 
     on the ground     h <= 0 and tof <= TOF_LANDED_CM (both: h alone goes negative in flight below
-                      the take-off point) for LANDED_LINES lines → landed, from any phase
+                      the take-off point) for LANDED_LINES lines → landed, from any phase but
+                      taking off; SETTLED_LINES when landing from a take-off never seen in the air
     in the air        h >= AIRBORNE_H_CM for AIRBORNE_LINES lines while landed → flying
     steady            h >= AIRBORNE_H_CM and |vgz| <= STEADY_VGZ for STEADY_LINES lines while
                       taking off → flying (the take-off's reply was lost)
@@ -47,6 +48,9 @@ AIRBORNE_H_CM = 20
 #: The time-of-flight sensor on the floor reads about 10 cm; above this the drone is not down.
 TOF_LANDED_CM = 30
 AIRBORNE_LINES = 3
+#: A land sent while the drone is still on the floor taking off (motors spinning up) is no proof it
+#: stopped: landed then needs five seconds of lines on the ground, not LANDED_LINES.
+SETTLED_LINES = 50
 #: One second of 10 Hz lines holding height: the take-off has ended even if its reply was lost.
 STEADY_LINES = 10
 STEADY_VGZ = 1
@@ -87,6 +91,7 @@ class TelloStatusTracker:
         self._ground_lines = 0
         self._up_lines = 0
         self._steady_lines = 0
+        self._seen_up = False  # the lines showed it in the air since our last take-off
 
     def _go(self, phase: TelloPhase) -> Change | None:
         old = self.phase
@@ -98,8 +103,10 @@ class TelloStatusTracker:
     def sent(self, name: str) -> Change | None:
         """We sent ``name`` (``takeoff``, ``land``, ``emergency``); returns the phase change, if any."""
         if name == "takeoff" and self.phase is TelloPhase.LANDED:
+            self._seen_up = False
             return self._go(TelloPhase.TAKING_OFF)
         if name == "land" and self.phase in (TelloPhase.TAKING_OFF, TelloPhase.FLYING):
+            self._ground_lines = 0  # the lines on the ground that count are those after the land
             return self._go(TelloPhase.LANDING)
         if name == "emergency" and self.phase is not TelloPhase.LANDED:
             return self._go(TelloPhase.EMERGENCY)
@@ -130,9 +137,11 @@ class TelloStatusTracker:
         self._ground_lines = self._ground_lines + 1 if on_ground(state) else 0
         self._up_lines = self._up_lines + 1 if up else 0
         self._steady_lines = self._steady_lines + 1 if up and abs(state.vgz) <= STEADY_VGZ else 0
+        self._seen_up = self._seen_up or up
+        settled = self.phase is TelloPhase.LANDING and not self._seen_up
         lifted = self._up_lines >= AIRBORNE_LINES and self.phase is TelloPhase.LANDED
         steady = self._steady_lines >= STEADY_LINES and self.phase is TelloPhase.TAKING_OFF
-        down = self._ground_lines >= LANDED_LINES and self.phase not in (
+        down = self._ground_lines >= (SETTLED_LINES if settled else LANDED_LINES) and self.phase not in (
             TelloPhase.LANDED,
             TelloPhase.TAKING_OFF,  # still on the floor before it lifts: the reply says how it ended
         )

@@ -6,61 +6,20 @@ end-to-end tests); everything on the wire is real.
 
 from __future__ import annotations
 
-import asyncio
-import math
 from collections.abc import AsyncIterator
-from dataclasses import dataclass
 
 import pytest
 
-from gesture_daemon.config import Settings
-from gesture_daemon.control.events import DroneStatus
-from gesture_daemon.link.tello_link import TelloLink
 from gesture_daemon.link.tello_status import TelloPhase
 from gesture_daemon.sim.faults import AtLoss
-from gesture_daemon.sim.lockstep import Lockstep
-from gesture_daemon.sim.tello_server import TelloSimulator, start_for_daemon
 
-from .tello_wants import Wants
-
-
-@dataclass
-class Rig:
-    sim: TelloSimulator
-    link: TelloLink
-    wants: Wants
-    statuses: list[DroneStatus]
-    health: list[bool]
+from .tello_wants import Rig, tello_rig, until
 
 
 @pytest.fixture
 async def rig() -> AsyncIterator[Rig]:
-    sim, settings = await start_for_daemon(Settings(), None, lockstep=Lockstep(speed=math.inf))
-    wants = Wants()
-    statuses: list[DroneStatus] = []
-    health = [True]
-    link = TelloLink.from_config(
-        settings.drone,
-        decide=lambda now: wants,
-        healthy=lambda now: health[0],
-        on_status=lambda status, t: statuses.append(status),
-        on_frame=lambda frame, t: None,
-        clock=sim.clock,
-    )
-    await link.start()
-    task = asyncio.create_task(link.commands.run())
-    try:
-        yield Rig(sim, link, wants, statuses, health)
-    finally:
-        link.commands.stop()
-        await asyncio.wait_for(task, 5)
-        await sim.stop()
-
-
-async def until(pred, timeout_s: float) -> None:  # type: ignore[no-untyped-def]
-    async with asyncio.timeout(timeout_s):
-        while not pred():
-            await asyncio.sleep(0.02)
+    async with tello_rig() as r:
+        yield r
 
 
 async def test_sdk_mode_is_retried_until_answered(rig: Rig) -> None:

@@ -12,7 +12,13 @@ from gesture_daemon.control.events import (
     CTRL_TRANS_LANDING,
     CTRL_TRANS_TAKEOFF,
 )
-from gesture_daemon.link.tello_status import LANDED_LINES, STEADY_LINES, TelloPhase, TelloStatusTracker
+from gesture_daemon.link.tello_status import (
+    LANDED_LINES,
+    SETTLED_LINES,
+    STEADY_LINES,
+    TelloPhase,
+    TelloStatusTracker,
+)
 from gesture_daemon.tello.state import parse_state
 
 GROUND = parse_state(
@@ -127,3 +133,14 @@ def test_ground_lines_during_take_off_are_not_landed() -> None:
     for _ in range(3 * LANDED_LINES):
         assert t.status(GROUND)[1] is None
     assert t.phase is TelloPhase.TAKING_OFF
+
+
+def test_land_during_a_takeoff_still_on_the_floor_needs_settled_lines() -> None:
+    """Motors spinning up on the floor: the land may be ignored and the drone lift any moment."""
+    t = TelloStatusTracker()
+    t.status(GROUND)
+    t.sent("takeoff")
+    t.sent("land")
+    for _ in range(SETTLED_LINES - 1):
+        assert t.status(GROUND)[1] is None
+    assert t.status(GROUND)[1] == (TelloPhase.LANDING, TelloPhase.LANDED)
