@@ -8,7 +8,7 @@ from collections.abc import AsyncIterator
 import pytest
 
 from gesture_daemon.config import Settings
-from gesture_daemon.sim.faults import Battery, ReplyLoss, WifiLoss
+from gesture_daemon.sim.faults import Battery, ImuInvalid, OddFirstReply, Reboot, ReplyLoss, WifiLoss
 from gesture_daemon.sim.lockstep import Lockstep
 from gesture_daemon.sim.tello_server import TelloPorts, TelloSimulator
 from gesture_daemon.tello.replies import ReplyType
@@ -81,7 +81,7 @@ async def test_motion_on_the_ground_refused(sim: TelloSimulator, client: TelloCl
 
 async def test_take_off_fly_land(sim: TelloSimulator, client: TelloClient) -> None:
     assert (await client.ask("command")).ok
-    reply = await client.ask("takeoff", timeout_s=20.0)
+    reply = await client.ask("takeoff")
     assert reply.ok
     s = await client.state_until(lambda s: s.h >= 80, GUARD_S)
     assert s.tof == s.h + 10 and sim.state()["phase"] == "hovering"
@@ -89,7 +89,7 @@ async def test_take_off_fly_land(sim: TelloSimulator, client: TelloClient) -> No
     client.send("rc 0 60 0 0")  # forward: toward the operator
     await sim.wait_for(lambda snap: snap["operator_distance_m"] < d0 - 0.3, GUARD_S)
     client.send("rc 0 0 0 0")
-    reply = await client.ask("land", timeout_s=20.0)
+    reply = await client.ask("land")
     assert reply.ok and sim.state()["phase"] == "landed"
     s = await client.state_until(lambda s: s.h == 0, GUARD_S)
     assert s.time is not None and s.time >= 2
@@ -136,7 +136,7 @@ async def test_auto_land_after_fifteen_silent_seconds(client: TelloClient) -> No
     sim = await start(client, lockstep=Lockstep(speed=math.inf))
     try:
         assert (await client.ask("command")).ok
-        assert (await client.ask("takeoff", timeout_s=20.0)).ok
+        assert (await client.ask("takeoff")).ok
         t0 = sim.state()["last_command_s"]
         snap = await sim.wait_for(lambda snap: snap["phase"] == "landed", GUARD_S)
         assert snap["tello"]["auto_lands"] == 1
@@ -144,3 +144,51 @@ async def test_auto_land_after_fifteen_silent_seconds(client: TelloClient) -> No
         assert 14.999 <= event["t_s"] - t0 <= 15.1  # event times are rounded to 0.1 ms
     finally:
         await sim.stop()
+
+
+async def test_odd_first_reply_then_ok(sim: TelloSimulator, client: TelloClient) -> None:
+    sim.inject(OddFirstReply())
+    first = await client.ask("command")
+    assert first.type is ReplyType.BINARY and first.text.startswith("cc")
+    assert (await client.ask("command")).ok  # only the first after power-on
+    await client.state()  # SDK mode was entered all the same
+
+
+async def test_imu_invalid_refuses_takeoff_while_it_lasts(sim: TelloSimulator, client: TelloClient) -> None:
+    assert (await client.ask("command")).ok
+    sim.inject(ImuInvalid(duration=60))
+    reply = await client.ask("takeoff")
+    assert reply.type is ReplyType.ERROR and reply.text == "error No valid imu"
+    assert sim.state()["phase"] == "landed" and sim.state()["tello"]["refused"] == 1
+
+
+async def test_land_while_taking_off_is_ignored_and_the_takeoff_answers(
+    sim: TelloSimulator, client: TelloClient
+) -> None:
+    assert (await client.ask("command")).ok
+    client.send("takeoff")
+    await sim.wait_for(lambda snap: snap["phase"] == "takeoff", GUARD_S)
+    client.send("land")
+    reply = await client.reply()  # the only reply: the take-off's, once it hovers
+    assert reply.ok and sim.state()["phase"] == "hovering"
+    assert sim.state()["tello"]["lands_ignored"] == 1
+    assert (await client.ask("land")).ok  # taken once it hovers
+    assert sim.state()["phase"] == "landed"
+
+
+async def test_reboot_drops_sdk_mode_until_command_and_streamon(
+    sim: TelloSimulator, client: TelloClient
+) -> None:
+    assert (await client.ask("command")).ok
+    assert (await client.ask("streamon")).ok
+    await client.access_units(1)
+    sim.inject(Reboot(duration=0.5))
+    await sim.wait_for(lambda snap: not snap["sdk_mode"] and not snap["streaming"], GUARD_S)
+    await sim.wait_for(lambda snap: not snap["rebooting"], GUARD_S)
+    sent = sim.state()["state_sent"]
+    client.send("battery?")  # not taken before command
+    assert (await client.ask("command")).ok
+    assert sim.state()["tello"]["ignored_before_sdk"] >= 1
+    snap = await sim.wait_for(lambda snap: snap["state_sent"] > sent, GUARD_S)  # state lines again
+    assert not snap["streaming"]
+    assert (await client.ask("streamon")).ok
