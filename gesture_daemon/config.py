@@ -4,7 +4,7 @@ Owns: the pydantic models behind ``config.yaml``, loading and validating a YAML 
 validation failures into one readable line per problem (dotted key path, bad value, what was
 expected). Must not: open sockets, start tasks, or know how a setting is used.
 
-Every field's ``description`` is user documentation: the README's config table is generated from it.
+Every field's ``description`` is user documentation: the config table in docs/configuration.md is generated from it.
 """
 
 from __future__ import annotations
@@ -63,6 +63,10 @@ TELLO_DRONE_DEFAULTS: dict[str, Any] = {
 RENAMED_DRONE_KEYS: dict[str, str] = {"at_port": "command_port", "navdata_port": "state_port"}
 #: The Tello's camera: 960x720 and an 82.6° diagonal field of view (DJI's figure).
 TELLO_CAMERA_DEFAULTS: dict[str, Any] = {"width_px": 960, "height_px": 720, "diagonal_fov_deg": 82.6}
+#: The Tello's failsafe timings, from its 10 Hz state lines (the AR.Drone's demo navdata is 15 Hz and
+#: its 0.5 s would be five lines, one late datagram from a hover): hover after 10 silent lines (1 s,
+#: when the link also enters SDK mode again), land after 50 (5 s: two SDK re-entries tried first).
+TELLO_WATCHDOG_DEFAULTS: dict[str, Any] = {"navdata_hover_s": 1.0, "navdata_land_s": 5.0}
 
 
 def _with_defaults(data: Any, defaults: dict[str, Any]) -> Any:
@@ -101,7 +105,8 @@ class DroneConfig(_Model):
         "ardrone2",
         description="Which drone flies: `ardrone2` (Parrot AR.Drone 2.0) or `tello` (DJI/Ryze Tello, "
         "SDK 1.3 to 3.0). `tello` changes the defaults of `host` (192.168.10.1), the ports "
-        "(8889/8890/11111) and `vision.camera` (960x720, 82.6°).",
+        "(8889/8890/11111), `vision.camera` (960x720, 82.6°) and the state-loss failsafe "
+        "(`watchdog.navdata_hover_s` 1.0 s, `watchdog.navdata_land_s` 5.0 s: 10 and 50 state lines).",
     )
     host: str = Field(
         "192.168.1.1",
@@ -187,6 +192,11 @@ class DroneConfig(_Model):
         3000, ge=500, le=100000, description="Drone-side altitude limit (`control:altitude_max`), in mm."
     )
     outdoor: bool = Field(False, description="Fly with the outdoor limits (`control:outdoor`).")
+    tello_last_ditch_emergency: bool = Field(
+        False,
+        description="Tello: when the daemon's core dies, its last-ditch landing (`command` + `land` for 2 s) "
+        "ends with `emergency` (the motors stop and the drone falls).",
+    )
 
     @model_validator(mode="before")
     @classmethod
@@ -582,8 +592,14 @@ class ControlConfig(_Model):
 class WatchdogConfig(_Model):
     """Failsafe thresholds. The most severe active rule wins; land latches."""
 
-    navdata_hover_s: float = Field(0.5, gt=0, description="Navdata silent this long: hover, in seconds.")
-    navdata_land_s: float = Field(5.0, gt=0, description="Navdata silent this long: land, in seconds.")
+    navdata_hover_s: float = Field(
+        0.5,
+        gt=0,
+        description="Navdata (Tello: state lines) silent this long: hover, in seconds (Tello: 1.0).",
+    )
+    navdata_land_s: float = Field(
+        5.0, gt=0, description="Navdata (Tello: state lines) silent this long: land, in seconds (Tello: 5.0)."
+    )
     video_hover_s: float = Field(1.0, gt=0, description="No decodable video this long: hover, in seconds.")
     video_land_s: float = Field(10.0, gt=0, description="No decodable video this long: land, in seconds.")
     min_safe_distance_m: float = Field(
@@ -785,8 +801,9 @@ class Settings(_Model):
 
     @model_validator(mode="before")
     @classmethod
-    def _tello_camera(cls, data: Any) -> Any:
-        """``drone.model: tello``: the camera defaults are the Tello's (keys set in the file win)."""
+    def _tello_defaults(cls, data: Any) -> Any:
+        """``drone.model: tello``: the camera and failsafe defaults are the Tello's (keys set in the
+        file win)."""
         if not isinstance(data, dict):
             return data
         drone = data.get("drone")
@@ -795,10 +812,15 @@ class Settings(_Model):
         vision = data.get("vision")
         if vision is None:
             vision = {}
-        if not isinstance(vision, dict):
+        watchdog = data.get("watchdog")
+        if not isinstance(vision, dict) or not isinstance(watchdog, dict | None):
             return data
         camera = _with_defaults(vision.get("camera"), TELLO_CAMERA_DEFAULTS)
-        return {**data, "vision": {**vision, "camera": camera}}
+        return {
+            **data,
+            "vision": {**vision, "camera": camera},
+            "watchdog": _with_defaults(watchdog, TELLO_WATCHDOG_DEFAULTS),
+        }
 
 
 @dataclass(frozen=True)
@@ -892,7 +914,7 @@ def settings_to_yaml(settings: Settings) -> str:
 
 
 def iter_fields(model: type[BaseModel] = Settings, prefix: str = "") -> Iterator[tuple[str, str, str, str]]:
-    """Yield (dotted key, type, default, description) for every leaf setting, for the README table."""
+    """Yield (dotted key, type, default, description) for every leaf setting, for the docs' table."""
     for name, field in model.model_fields.items():
         key = f"{prefix}{name}"
         ann = field.annotation

@@ -88,6 +88,8 @@ class Daemon:
         self.telemetry = Telemetry()
         self._narrator = Narrator(narrate, clock()) if narrate is not None else None
         self._sim_track = None if simulator is None else SimTrack(simulator, self._narrator, clock())
+        if simulator is not None:  # the injected faults join the recording and the console
+            simulator.relay_faults(self.telemetry.publish)
         self.pilot = Pilot(settings)
         self.frames = FramePath(
             settings,
@@ -354,7 +356,15 @@ class Daemon:
         self.summary.exit_code = self._exit_code
         self.summary.reason = self._stop_reason
         if self.recorder is not None:
-            await self.recorder.close({"exit_code": self._exit_code, "reason": self._stop_reason})
+            sim = self.simulator
+            await self.recorder.close(
+                {
+                    "exit_code": self._exit_code,
+                    "reason": self._stop_reason,
+                    "simulator": sim is not None,
+                    "lockstep": sim is not None and sim.lockstep is not None,
+                }
+            )
         self.log.info("daemon_stopped", exit_code=self._exit_code, reason=self._stop_reason)
         return self._exit_code
 

@@ -13,7 +13,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from gesture_daemon.kept_list import KeptList
 from gesture_daemon.link.drone import LinkFigures
+from gesture_daemon.stats import percentile
 from gesture_daemon.vision.pipeline import PoolStats
 
 
@@ -27,9 +29,9 @@ class RunSummary:
     reason: str = ""
     commands: Counter[str] = field(default_factory=Counter)
     refused: Counter[str] = field(default_factory=Counter)
-    failsafes: list[str] = field(default_factory=list)
-    pictures: list[str] = field(default_factory=list)
-    phases: list[str] = field(default_factory=list)
+    failsafes: KeptList = field(default_factory=KeptList)
+    pictures: KeptList = field(default_factory=KeptList)
+    phases: KeptList = field(default_factory=KeptList)
 
     def count(self, event: str, fields: Mapping[str, Any]) -> None:
         """Take one of the pilot's log events into the counters (the others change nothing)."""
@@ -50,9 +52,8 @@ class RunSummary:
         work = sorted(pool.process_s) if pool else []
 
         def pct(q: float, values: list[float] = lat) -> float | None:
-            if not values:
-                return None
-            return round(1000 * values[min(len(values) - 1, int(q * len(values)))], 1)
+            value = percentile(values, 100.0 * q)
+            return None if value is None else round(1000 * value, 1)
 
         def ms(value: float, count: int) -> float | None:
             return round(1000 * value, 2) if count else None
@@ -63,8 +64,8 @@ class RunSummary:
             "duration_s": round(self.ended_s - self.started_s, 1),
             "commands": dict(self.commands),
             "refused": dict(self.refused),
-            "failsafes": self.failsafes,
-            "flight_phases": self.phases,
+            "failsafes": self.failsafes.as_list(),
+            "flight_phases": self.phases.as_list(),
             "frames": {
                 "received": link.frames_received,
                 "decoded": link.frames_decoded,
@@ -86,5 +87,5 @@ class RunSummary:
                 "tick_work_p50_ms": ms(link.work.p50_s, link.work.count),
                 "tick_work_p99_ms": ms(link.work.p99_s, link.work.count),
             },
-            "pictures": self.pictures,
+            "pictures": self.pictures.as_list(),
         }

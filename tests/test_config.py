@@ -125,12 +125,13 @@ def test_cli_user_error_has_no_traceback(tmp_path: Path) -> None:
     assert proc.stderr.count("\n") == 1
 
 
-def test_readme_config_table_is_current() -> None:
+def test_the_config_table_in_the_docs_is_current() -> None:
     from gesture_daemon.configdoc import refresh_readme
 
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / "docs" / "configuration.md").read_text()
     assert text == refresh_readme(text), (
-        "README config table is stale: python -m gesture_daemon.configdoc readme README.md"
+        "docs/configuration.md's config table is stale: "
+        "python -m gesture_daemon.configdoc readme docs/configuration.md"
     )
     for key, *_ in iter_fields():
         assert f"`{key}`" in text
@@ -208,3 +209,13 @@ def test_old_port_keys_in_a_file(tmp_path: Path) -> None:
     f.write_text("drone:\n  model: tello\n  at_port: 9000\n  navdata_port: 9001\n")
     d = load_settings(f).drone
     assert (d.command_port, d.state_port) == (9000, 9001)
+
+
+def test_drone_model_tello_brings_its_failsafe_timings() -> None:
+    """Ten and fifty of the Tello's 10 Hz state lines; the AR.Drone keeps its own."""
+    w = parse_settings({"drone": {"model": "tello"}}).watchdog
+    assert (w.navdata_hover_s, w.navdata_land_s) == (1.0, 5.0)
+    assert Settings().watchdog.navdata_hover_s == 0.5
+    w = parse_settings({"drone": {"model": "tello"}, "watchdog": {"navdata_hover_s": 0.8}}).watchdog
+    assert (w.navdata_hover_s, w.navdata_land_s) == (0.8, 5.0)
+    assert load_settings(ROOT / "config-tello.yaml").watchdog.navdata_hover_s == 1.0

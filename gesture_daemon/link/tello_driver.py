@@ -2,15 +2,14 @@
 
 Owns: building the ``TelloLink`` from the settings with the daemon's hooks, running its three parts
 (state and commands in the core, video beside the decoder), the neutral ``DroneReport`` from its
-state lines (speeds from ``vg*``, read as dm/s as the SDK guide says), and the last-ditch ``land``
-from a fresh socket. Must not: speak the SDK itself (``TelloLink`` and ``tello/`` do: the decision's
+state lines (speeds from ``vg*``, read as dm/s as the SDK guide says), and the last-ditch landing
+(``tello_link.last_ditch_land``, from a fresh socket). Must not: speak the SDK itself (``TelloLink`` and ``tello/`` do: the decision's
 intent becomes ``takeoff``/``land``/``emergency``/``rc`` there), decide what to fly.
 """
 
 from __future__ import annotations
 
 import asyncio
-import socket
 from collections.abc import Callable
 
 from gesture_daemon.ardrone.pave import PaveFrame
@@ -19,12 +18,8 @@ from gesture_daemon.control.events import DroneStatus
 from gesture_daemon.control.pilot import Decision
 from gesture_daemon.link.decoding import DecodePath
 from gesture_daemon.link.neutral import DroneHooks, DroneReport, LinkFigures
-from gesture_daemon.link.tello_link import TelloLink
+from gesture_daemon.link.tello_link import TelloLink, last_ditch_land
 from gesture_daemon.logs import get_logger
-
-LAST_LANDS = 10
-"""Datagrams of the last-ditch landing, ``LAST_LAND_GAP_S`` apart."""
-LAST_LAND_GAP_S = 0.2
 
 log = get_logger("link.tello_driver")
 
@@ -103,13 +98,7 @@ class TelloDriver:
 
     async def last_ditch_land(self) -> None:
         d = self.settings.drone
-        try:
-            with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:
-                for _ in range(LAST_LANDS):
-                    sock.sendto(b"land", (d.host, d.command_port))
-                    await asyncio.sleep(LAST_LAND_GAP_S)
-        except OSError as err:
-            log.error("last_ditch_land_failed", error=str(err))
+        await last_ditch_land(d.host, d.command_port, emergency=d.tello_last_ditch_emergency)
 
     def _on_status(self, status: DroneStatus, arrival_s: float) -> None:
         self._status = status

@@ -28,11 +28,15 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import math
+import threading
 import time
+from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+import numpy.typing as npt
 from pydantic import TypeAdapter
 
 from gesture_daemon.config import Settings
@@ -104,9 +108,45 @@ def operator_style(settings: Settings) -> str:
     return "stylized" if settings.vision.backend == "cascades" else "realistic"
 
 
+class _LockedCamera:
+    """An ``OperatorCamera`` one render at a time: a closing stream's last render (in the executor)
+    may still run when the next client's first one starts, and the camera's caches are not shared
+    across threads otherwise."""
+
+    def __init__(self, camera: OperatorCamera) -> None:
+        self.camera = camera
+        self._lock = threading.Lock()
+
+    def frame(
+        self,
+        gesture: str,
+        lighting: str,
+        background: str,
+        distance_m: float,
+        t_s: float,
+        bearing_deg: float = 0.0,
+    ) -> npt.NDArray[np.uint8]:
+        with self._lock:
+            return self.camera.frame(gesture, lighting, background, distance_m, t_s, bearing_deg)
+
+
+CAMERAS_KEPT = 2
+"""Operator cameras kept for reuse, one per picture size (the AR.Drone's 360p and 720p)."""
+
+
 def _default_camera_factory(seed: int, style: str = "realistic") -> Callable[[int, int], FrameSource]:
+    """One ``OperatorCamera`` per picture size, shared by every video client: a reconnect (a dropped
+    TCP stream, a daemon restart) reuses the rendered backdrops and sprites instead of rendering
+    them again. At most ``CAMERAS_KEPT`` sizes are kept, the least recently used dropped first."""
+    cameras: OrderedDict[tuple[int, int], FrameSource] = OrderedDict()
+
     def make(width: int, height: int) -> FrameSource:
-        return OperatorCamera(width, height, seed, style=style)
+        key = (width, height)
+        camera = cameras.pop(key, None) or _LockedCamera(OperatorCamera(width, height, seed, style=style))
+        cameras[key] = camera
+        while len(cameras) > CAMERAS_KEPT:
+            cameras.popitem(last=False)
+        return camera
 
     return make
 
@@ -169,6 +209,18 @@ class Simulator:
         self._events.listeners.append(self._on_event)
 
     # ---- public API -------------------------------------------------------------------------------
+
+    def relay_faults(self, publish: Callable[[str, float, Any], None]) -> None:
+        """Hand each fault's start and end (``sim_fault_started`` / ``sim_fault_ended`` with the
+        fault's fields) to ``publish(kind, t_s, (event, fields))`` as it happens, on the loop: a
+        daemon flying this simulator in process records and shows which faults were injected."""
+
+        def relay(record: dict[str, Any]) -> None:
+            if record.get("event") in ("sim_fault_started", "sim_fault_ended"):
+                fields = {k: v for k, v in record.items() if k not in ("event", "t_s")}
+                publish("event", float(record["t_s"]), (str(record["event"]), fields))
+
+        self._events.listeners.append(relay)
 
     @property
     def ports(self) -> SimPorts:
@@ -564,7 +616,13 @@ class Simulator:
                 background=scene.background,
                 scenario_t_s=round(t, 3),
             )
-        if scene.operator_distance_m is not None:
+        if scene.in_front:
+            self.drone.model.operator_in_front(scene.operator_distance_m)
+            m = self.drone.model
+            self._events.emit(
+                "sim_operator_moved", now, distance_m=round(m.operator_distance_m(), 3), in_front=True
+            )
+        elif scene.operator_distance_m is not None:
             self.drone.model.move_operator(scene.operator_distance_m)
             self._events.emit("sim_operator_moved", now, distance_m=scene.operator_distance_m)
         for f in due:
