@@ -9,7 +9,9 @@ after ``streamon``, and the Tello view of the fault injection (see ``sim/faults.
 is ``Simulator``'s. Must not: interpret commands (``sim/tello_drone.py`` does) or know the daemon.
 
 Every datagram (replies, state, video) leaves from the command socket; clients tell drones apart by
-source address, not by source port.
+source address, not by source port. The empty datagram that ends a frame whose size divides 1460
+leaves through a duplicate of that socket: asyncio's ``DatagramTransport.sendto`` (Python 3.11)
+silently drops empty data, and without it the receiver joins two frames into one.
 """
 
 from __future__ import annotations
@@ -110,6 +112,7 @@ class TelloSimulator(Simulator):
         super().__init__(settings, scenario, self._tello_requested.as_sim_ports(), **kwargs)
         self._video_mode_tello = video_mode
         self._cmd: _CommandEndpoint | None = None
+        self._empty_sender: socket.socket | None = None  # the command socket's duplicate, for b""
         self._video_task: asyncio.Task[None] | None = None
         self._next_state = 0.0
         self.state_sent = 0
@@ -149,6 +152,9 @@ class TelloSimulator(Simulator):
         )
         self._transports.append(transport)
         self._cmd = proto
+        sock = transport.get_extra_info("socket")
+        self._empty_sender = socket.fromfd(sock.fileno(), sock.family, sock.type)
+        self._empty_sender.setblocking(False)
         self._next_state = loop.time()
         self._video_task = asyncio.create_task(self._video_loop(), name="sim-tello-video")
         return SimPorts(
@@ -164,6 +170,9 @@ class TelloSimulator(Simulator):
             with contextlib.suppress(asyncio.CancelledError):
                 await self._video_task
             self._video_task = None
+        if self._empty_sender is not None:
+            self._empty_sender.close()
+            self._empty_sender = None
         await super()._close_endpoints()
 
     def _begin_reboot(self, now: float) -> None:
@@ -229,7 +238,11 @@ class TelloSimulator(Simulator):
         if cmd is None or cmd.transport is None or cmd.transport.is_closing():
             return
         if delay_s <= 0.0:
-            cmd.transport.sendto(data, (host, port))
+            if data or self._empty_sender is None:
+                cmd.transport.sendto(data, (host, port))
+            else:
+                with contextlib.suppress(OSError):  # a full buffer loses it, as any datagram
+                    self._empty_sender.sendto(data, (host, port))
             return
         if self._delayed >= MAX_DELAYED:
             return

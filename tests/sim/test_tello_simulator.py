@@ -12,7 +12,7 @@ from gesture_daemon.sim.faults import Battery, ImuInvalid, OddFirstReply, Reboot
 from gesture_daemon.sim.lockstep import Lockstep
 from gesture_daemon.sim.tello_server import TelloPorts, TelloSimulator
 from gesture_daemon.tello.replies import ReplyType
-from gesture_daemon.tello.video import DATAGRAM_SIZE
+from gesture_daemon.tello.video import DATAGRAM_SIZE, packetize
 from tests.guard import GUARD_S
 from tests.sim.tello_client import TelloClient, decode_units
 
@@ -192,3 +192,19 @@ async def test_reboot_drops_sdk_mode_until_command_and_streamon(
     snap = await sim.wait_for(lambda snap: snap["state_sent"] > sent, GUARD_S)  # state lines again
     assert not snap["streaming"]
     assert (await client.ask("streamon")).ok
+
+
+async def test_a_frame_whose_size_divides_1460_still_ends_with_an_empty_datagram(
+    sim: TelloSimulator, client: TelloClient
+) -> None:
+    """asyncio's ``sendto`` drops ``b""`` (Python 3.11); without the empty end the receiver joins the
+    frame to the next one, which once hung the lockstep flights (a frame never classified)."""
+    unit = b"\x00\x00\x00\x01\x41" + bytes(2 * DATAGRAM_SIZE - 5)  # one P slice, two full datagrams
+    grams = packetize(unit)
+    assert [len(g) for g in grams] == [DATAGRAM_SIZE, DATAGRAM_SIZE, 0]
+    assert (await client.ask("command")).ok
+    for gram in grams:
+        sim._send(gram, "127.0.0.1", client.video_port)  # the one place the simulator sends from
+    units = await client.access_units(1)
+    assert client.datagram_sizes == [DATAGRAM_SIZE, DATAGRAM_SIZE, 0]
+    assert len(units) == 1 and units[0].data == unit
