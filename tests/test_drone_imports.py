@@ -37,6 +37,8 @@ FORBIDDEN = (
 
 SPEAKS_A_PROTOCOL: dict[str, str] = {
     "commands/ctl.py": "the panic button talks straight to the drone (AT and navdata), not via a daemon",
+    "commands/ctl_tello.py": "the Tello's panic button talks straight to the drone (SDK text and state\n"
+    "lines), not via a daemon",
     "commands/inspect.py": "reads captured navdata and PaVE files byte by byte",
     "recorder/writer.py": "records the video as received (PaVE frames) into the flight's files",
     "recorder/replay.py": "plays a recorded flight's navdata bytes back",
