@@ -2,18 +2,18 @@
 
 from __future__ import annotations
 
-import shutil
 import subprocess
 from pathlib import Path
 
 import pytest
 
+from tests.system_programs import require
+
 SCRIPT = Path(__file__).resolve().parents[1] / ".ci" / "check-links"
 
 
 def _repo(tmp_path: Path) -> Path:
-    if shutil.which("git") is None:
-        pytest.skip("git is not installed (apt-get install git)")
+    require("git", "git", "the link check runs over a scratch repository")
     repo = tmp_path / "repo"
     repo.mkdir()
     subprocess.run(["git", "init", "-q", str(repo)], check=True)
